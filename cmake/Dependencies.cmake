@@ -1,0 +1,12 @@
+# Every dependency comes from a Debian package (.ci/setup.sh installs them).
+find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(PNG REQUIRED)
+find_package(libjpeg-turbo REQUIRED)
+if(PAPRSEK_TESTS)
+  find_package(GTest REQUIRED)
+endif()

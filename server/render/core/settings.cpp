@@ -1,0 +1,24 @@
+#include "render/core/settings.h"
+
+#include <string>
+
+namespace paprsek {
+namespace {
+
+std::optional<std::string> outOfRange(const char* field, int value, int lo, int hi) {
+  if (value >= lo && value <= hi) return std::nullopt;
+  return std::string(field) + ": expected " + std::to_string(lo) + ".." + std::to_string(hi) +
+         ", got " + std::to_string(value);
+}
+
+}  // namespace
+
+std::optional<std::string> RenderSettings::validate() const {
+  if (auto e = outOfRange("width", width, 1, kMaxDimension)) return e;
+  if (auto e = outOfRange("height", height, 1, kMaxDimension)) return e;
+  if (auto e = outOfRange("max depth", maxDepth, 0, kMaxDepth)) return e;
+  if (auto e = outOfRange("samples per axis", samplesPerAxis, 1, kMaxSamplesPerAxis)) return e;
+  return std::nullopt;
+}
+
+}  // namespace paprsek
