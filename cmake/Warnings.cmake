@@ -3,6 +3,11 @@ add_library(paprsek_options INTERFACE)
 target_compile_options(paprsek_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
   -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough -Wformat=2)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # g++ 12 reports false -Wrestrict overlaps inside std::string concatenation
+  # at -O3 (GCC bug 105329).
+  target_compile_options(paprsek_options INTERFACE -Wno-restrict)
+endif()
 if(PAPRSEK_WERROR)
   target_compile_options(paprsek_options INTERFACE -Werror)
 endif()

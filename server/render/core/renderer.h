@@ -5,6 +5,7 @@
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "render/core/cancel.h"
 #include "render/core/frame.h"
@@ -34,6 +35,7 @@ class Renderer {
 
   std::shared_ptr<const Scene> scene_;
   std::optional<World> world_;
+  std::vector<TraceCounters> tileCounters_;  // reused: one slot per tile
 };
 
 }  // namespace paprsek

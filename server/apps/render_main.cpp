@@ -1,0 +1,146 @@
+// paprsek-render: renders a scene file to a PNG, headless.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <future>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/core/renderer.h"
+#include "render/scene/scene_loader.h"
+#include "render/texture/image_io.h"
+
+namespace {
+
+using namespace paprsek;
+
+struct Options {
+  std::string scene;
+  std::string output;
+  std::string size = "640x480";
+  std::optional<int> depth;
+  int aa = 1;
+  std::string camera;
+  double time = 0;
+  int threads = 0;
+  bool stats = false;
+  bool noShadows = false;
+  bool noTextures = false;
+};
+
+/// Parses "WxH"; throws CLI::ValidationError naming the flag.
+std::pair<int, int> parseSize(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X'))
+    throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + text + "'");
+  return {w, h};
+}
+
+/// Parses "ex,ey,ez,tx,ty,tz,ux,uy,uz,fov" into a camera.
+Camera parseCamera(const std::string& text) {
+  std::vector<float> v;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stof(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError("--camera", "'" + item + "' is not a number");
+    }
+  }
+  if (v.size() != 10)
+    throw CLI::ValidationError("--camera", "expected 10 numbers ex,ey,ez,tx,ty,tz,ux,uy,uz,fov, got " +
+                                               std::to_string(v.size()));
+  Vec3 eye{v[0], v[1], v[2]}, target{v[3], v[4], v[5]}, up{v[6], v[7], v[8]};
+  if (auto error = Camera::lookAtError(eye, target, up, v[9]))
+    throw CLI::ValidationError("--camera", *error);
+  return *Camera::lookAt(eye, target, up, v[9]);
+}
+
+Camera sceneCamera(const Scene& scene) {
+  const CameraSpec& c = scene.camera;
+  if (auto error = Camera::lookAtError(c.eye, c.target, c.up, c.fovY))
+    throw std::runtime_error(scene.sourcePath + ": " + *error);
+  return *Camera::lookAt(c.eye, c.target, c.up, c.fovY);
+}
+
+/// Renders on a worker thread; after a second, shows progress on a terminal.
+FrameStats renderWithProgress(Renderer& renderer, const FrameRequest& request,
+                              FrameBuffers& out, ThreadPool& pool) {
+  std::atomic<size_t> done{0};
+  auto result = std::async(std::launch::async,
+                           [&] { return renderer.render(request, out, pool, nullptr, &done); });
+  size_t tiles = Renderer::tileCount(request.settings.width, request.settings.height);
+  auto start = std::chrono::steady_clock::now();
+  bool showed = false, terminal = isatty(STDERR_FILENO);
+  while (result.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
+    if (!terminal || std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) continue;
+    std::fprintf(stderr, "\rrendering %3zu%%", done.load() * 100 / tiles);
+    showed = true;
+  }
+  if (showed) std::fprintf(stderr, "\rrendering 100%%\n");
+  return result.get();
+}
+
+int run(const Options& o) {
+  auto scene = std::make_shared<const Scene>(loadScene(o.scene));
+  FrameRequest request{o.camera.empty() ? sceneCamera(*scene) : parseCamera(o.camera), {}, o.time};
+  RenderSettings& s = request.settings;
+  std::tie(s.width, s.height) = parseSize(o.size);
+  s.maxDepth = o.depth.value_or(scene->maxDepth);
+  s.samplesPerAxis = o.aa;
+  s.shadows = !o.noShadows;
+  s.textures = !o.noTextures;
+  if (auto error = s.validate()) throw CLI::ValidationError("settings", *error);
+
+  auto pool = makeThreadPool(o.threads);
+  Renderer renderer(scene);
+  FrameBuffers out;
+  FrameStats stats = renderWithProgress(renderer, request, out, *pool);
+  writePng(o.output, out.image);
+  if (o.stats)
+    std::cout << stats.toJson() << "\n";
+  else
+    std::cout << o.output << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"paprsek-render: render a Paprsek scene file to a PNG image"};
+  Options o;
+  app.add_option("scene", o.scene, "Scene file (JSON, see docs/SCENES.md)")->required();
+  app.add_option("-o,--output", o.output, "Output PNG file")->required();
+  app.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  app.add_option("--depth", o.depth, "Reflection/refraction recursion depth (default: the scene's)")
+      ->check(CLI::Range(0, RenderSettings::kMaxDepth));
+  app.add_option("--aa", o.aa, "Anti-aliasing: N x N samples per pixel")
+      ->check(CLI::Range(1, RenderSettings::kMaxSamplesPerAxis))
+      ->capture_default_str();
+  app.add_option("--camera", o.camera, "Camera ex,ey,ez,tx,ty,tz,ux,uy,uz,fov (default: the scene's)");
+  app.add_option("--time", o.time, "Animation time in seconds")->capture_default_str();
+  app.add_option("--threads", o.threads, "Render threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  app.add_flag("--stats", o.stats, "Print the frame statistics as JSON");
+  app.add_flag("--no-shadows", o.noShadows, "Turn shadow rays off");
+  app.add_flag("--no-textures", o.noTextures, "Turn textures off");
+  try {
+    app.parse(argc, argv);
+    if (!std::isfinite(o.time)) throw CLI::ValidationError("--time", "must be a finite number");
+    return run(o);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "paprsek-render: " << e.what() << "\n";
+    return 1;
+  }
+}
