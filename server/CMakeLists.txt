@@ -27,7 +27,13 @@ paprsek_render_area(paprsek_core core
 add_library(paprsek_render INTERFACE)
 target_link_libraries(paprsek_render INTERFACE paprsek_core)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/render_main.cpp)
-  add_executable(paprsek-render apps/render_main.cpp)
-  target_link_libraries(paprsek-render PRIVATE paprsek_render CLI11::CLI11)
-endif()
+add_executable(paprsek-render apps/render_main.cpp)
+target_link_libraries(paprsek-render PRIVATE paprsek_render CLI11::CLI11)
+
+# Generates the shipped bitmap textures in scenes/textures/ from code.
+add_executable(paprsek-texgen apps/texgen_main.cpp)
+target_link_libraries(paprsek-texgen PRIVATE paprsek_texture CLI11::CLI11)
+# No fused multiply-add contraction, so baked procedural textures come out
+# bit-identical whichever compiler and CPU built them.
+set_source_files_properties(render/texture/procedural.cpp apps/texgen_main.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

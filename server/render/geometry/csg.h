@@ -23,7 +23,11 @@ class Csg final : public Solid {
 };
 
 /// Combines two span lists (each sorted, disjoint) by a boolean operation.
-/// Exposed for tests.
+/// Closed-set semantics, matching the primitives: union and intersection
+/// keep touching points (two solids meeting at a point give a zero-length
+/// span); a difference is the closure of a minus b, so pieces that shrink to
+/// a point at a boundary of b are dropped. Overlapping or touching result
+/// spans merge. On ties the boundary of a is kept. Exposed for tests.
 SpanList combineSpans(CsgOp op, const SpanList& a, const SpanList& b);
 
 }  // namespace paprsek

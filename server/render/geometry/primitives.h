@@ -1,6 +1,11 @@
 #pragma once
 // The analytic primitives of thesis chapter 2: sphere, plane (a half-space),
 // triangle, box and capped cylinder.
+//
+// Solids are closed sets: a line that only touches one (a tangent to a
+// sphere or cylinder, a line through a box's edge or along its face) gets a
+// span there, of zero length for a single point, and intersect reports it.
+// Every formula accepts non-unit ray directions; t is the ray's own.
 
 #include <array>
 #include <memory>
@@ -13,7 +18,8 @@ namespace paprsek {
 using ShapePtr = std::shared_ptr<const Shape>;
 
 /// Sphere (thesis 2.2.1). uv: u = longitude (0 at +x, growing towards -z),
-/// v = latitude from the south pole (v = 0 at -y, 1 at +y).
+/// v = latitude from the south pole (v = 0 at -y, 1 at +y). intersect is the
+/// direct quadratic: the nearer root in range, else the farther (origin inside).
 class Sphere final : public Solid {
  public:
   Sphere(Vec3 center, float radius, uint32_t material);
@@ -36,7 +42,10 @@ class Sphere final : public Solid {
 
 /// The plane dot(p - point, normal) = 0. As a solid it is the half-space
 /// behind the normal. uv: world-space distances along two tangent axes
-/// (uAxis = the given one projected onto the plane, vAxis = normal x uAxis).
+/// (uAxis = the given one projected onto the plane, vAxis = normal x uAxis),
+/// measured from `point`. A line crossing the plane has one span, (-inf, t]
+/// or [t, +inf); the infinite end's Hit has t = -inf or +inf and the plane's
+/// normal. A parallel line has (-inf, +inf) if strictly behind, else none.
 class Plane final : public Solid {
  public:
   Plane(Vec3 point, Vec3 normal, uint32_t material, std::optional<Vec3> uAxis = std::nullopt);
@@ -56,6 +65,8 @@ class Plane final : public Solid {
 
 /// A single triangle (an open surface; normal = (b - a) x (c - a), unit).
 /// Optional per-vertex texture coordinates, else (0,0), (1,0), (0,1).
+/// Möller–Trumbore, hit from both sides, edges inclusive; a degenerate
+/// (zero-area) triangle is never hit.
 class Triangle final : public Shape {
  public:
   Triangle(std::array<Vec3, 3> vertices, uint32_t material,
@@ -72,7 +83,9 @@ class Triangle final : public Shape {
 };
 
 /// Axis-aligned box [lo, hi] (rotate it with a transform). uv: per face, the
-/// face's two other axes mapped to [0, 1].
+/// face's two other axes mapped to [0, 1]: x faces (z, y), y faces (x, z),
+/// z faces (x, y), with u reversed on the +x, +y and -z faces so that no face
+/// is mirrored seen from outside (v runs up the side faces).
 class Box final : public Solid {
  public:
   Box(Vec3 lo, Vec3 hi, uint32_t material);
@@ -85,8 +98,12 @@ class Box final : public Solid {
   uint32_t material_;
 };
 
-/// Capped cylinder from `base` to `top`. uv on the side: u = angle around
-/// the axis / 2 pi, v = height fraction; on the caps: planar, centred at 0.5.
+/// Capped cylinder from `base` to `top` (they must differ, radius > 0). uv on
+/// the side: u = angle around the axis / 2 pi, right-handed about the axis
+/// from +x made perpendicular to it (+y if the axis is within ~25 degrees of
+/// x), so a +y cylinder's u runs like the sphere's; v = height fraction from
+/// base (0) to top (1). On the caps: planar in the same frame, centred at 0.5,
+/// radius 0.5.
 class Cylinder final : public Solid {
  public:
   Cylinder(Vec3 base, Vec3 top, float radius, uint32_t material);

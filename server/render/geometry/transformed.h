@@ -9,7 +9,10 @@
 namespace paprsek {
 
 /// Wraps `shape` so that it appears transformed by `objectToWorld`; keeps
-/// solids solid. Returns `shape` itself for the identity.
+/// solids solid. Returns `shape` itself for the identity; transforming a
+/// wrapper composes the transforms instead of nesting. Bounds are the box of
+/// the transformed child bounds (infinite stays infinite). Throws
+/// std::invalid_argument for a null shape or a singular transform.
 ShapePtr transformShape(ShapePtr shape, const Transform& objectToWorld);
 
 }  // namespace paprsek

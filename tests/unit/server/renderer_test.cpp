@@ -53,8 +53,10 @@ TEST(Renderer, CountsRaysByKind) {
   EXPECT_GT(s.counters.shadowRays, 0u);
   EXPECT_GT(s.counters.reflectionRays, 0u);
   EXPECT_EQ(s.counters.refractionRays, 0u);
-  // Every ray of the linear reference path tests all three objects.
-  EXPECT_GE(s.counters.intersectionTests, 3 * s.counters.totalRays());
+  // Nearest-hit rays of the linear reference path test all three objects;
+  // shadow rays stop at the first occluder.
+  EXPECT_GE(s.counters.intersectionTests,
+            3 * (s.counters.primaryRays + s.counters.reflectionRays) + s.counters.shadowRays);
   EXPECT_FALSE(s.cancelled);
   EXPECT_EQ(s.width, 40);
   EXPECT_GE(s.totalMs, s.traceMs);
