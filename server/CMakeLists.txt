@@ -1,8 +1,12 @@
 # The renderer, one static library per area of server/render/, each linking
 # only what it uses.
-function(paprsek_render_area name dir)
-  cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/${dir}/*.cpp)
+function(paprsek_render_area name)
+  cmake_parse_arguments(ARG "" "" "DIRS;PUBLIC;PRIVATE" ${ARGN})
+  set(sources "")
+  foreach(dir ${ARG_DIRS})
+    file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/${dir}/*.cpp)
+    list(APPEND sources ${dir_sources})
+  endforeach()
   if(sources)
     add_library(${name} STATIC ${sources})
     target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -14,15 +18,19 @@ function(paprsek_render_area name dir)
   endif()
 endfunction()
 
-paprsek_render_area(paprsek_math math)
-paprsek_render_area(paprsek_texture texture
+paprsek_render_area(paprsek_math DIRS math)
+paprsek_render_area(paprsek_accel DIRS accel PUBLIC paprsek_math)
+paprsek_render_area(paprsek_texture DIRS texture
   PUBLIC paprsek_math PRIVATE PNG::PNG libjpeg-turbo::turbojpeg)
-paprsek_render_area(paprsek_geometry geometry
+paprsek_render_area(paprsek_geometry DIRS geometry
   PUBLIC paprsek_math Boost::headers PRIVATE tinyobjloader::tinyobjloader)
-paprsek_render_area(paprsek_scene scene
+paprsek_render_area(paprsek_scene DIRS scene
   PUBLIC paprsek_geometry paprsek_texture PRIVATE nlohmann_json::nlohmann_json)
-paprsek_render_area(paprsek_core core
-  PUBLIC paprsek_scene TBB::tbb Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+# core: the frame entry point with the reference tracer (core/) and the fast
+# tracer (fast/), which dispatch to each other's per-frame scene forms.
+paprsek_render_area(paprsek_core DIRS core fast
+  PUBLIC paprsek_scene paprsek_accel TBB::tbb Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(paprsek_render INTERFACE)
 target_link_libraries(paprsek_render INTERFACE paprsek_core)
@@ -37,3 +45,4 @@ target_link_libraries(paprsek-texgen PRIVATE paprsek_texture CLI11::CLI11)
 # bit-identical whichever compiler and CPU built them.
 set_source_files_properties(render/texture/procedural.cpp apps/texgen_main.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+

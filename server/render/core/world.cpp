@@ -16,13 +16,11 @@ Vec3 restPoint(const Shape& shape) {
 
 World::World(const Scene& scene, double time) : scene_(&scene), time_(time) {
   shapes_.reserve(scene.objects.size());
+  offsets_.reserve(scene.objects.size());
   for (const SceneObject& o : scene.objects) {
-    if (!o.motion) {
-      shapes_.push_back(o.shape);
-      continue;
-    }
-    Vec3 offset = o.motion->offset(restPoint(*o.shape), time);
-    shapes_.push_back(transformShape(o.shape, Transform::translation(offset)));
+    Vec3 offset = o.motion ? o.motion->offset(restPoint(*o.shape), time) : Vec3{};
+    offsets_.push_back(offset);
+    shapes_.push_back(o.motion ? transformShape(o.shape, Transform::translation(offset)) : o.shape);
   }
   lights_.reserve(scene.lights.size());
   for (const PointLight& l : scene.lights) lights_.push_back({l.positionAt(time), l.radiance()});

@@ -23,6 +23,11 @@ class World {
 
   const Scene& scene() const { return *scene_; }
   const std::vector<LightAt>& lights() const { return lights_; }
+  size_t objectCount() const { return shapes_.size(); }
+  /// Object i as placed at this time (wrapped in a translation if it moves).
+  const ShapePtr& placedShape(size_t i) const { return shapes_[i]; }
+  /// How far object i has moved from its rest position at this time.
+  Vec3 offset(size_t i) const { return offsets_[i]; }
   const Material& material(uint32_t id) const { return scene_->materials[id]; }
   double time() const { return time_; }
 
@@ -30,6 +35,7 @@ class World {
   const Scene* scene_;
   double time_;
   std::vector<ShapePtr> shapes_;  // index = object id
+  std::vector<Vec3> offsets_;
   std::vector<LightAt> lights_;
 };
 

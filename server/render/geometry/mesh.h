@@ -50,6 +50,8 @@ class Mesh final : public Shape {
 
   const MeshData& data() const { return data_; }
   uint32_t material() const { return material_; }
+  /// The surface of a triangle at ray parameter t and barycentrics (u, v).
+  Hit surfaceAt(uint32_t triangle, float t, float u, float v) const;
 
  private:
   struct Node;    // mesh_node.h
@@ -57,7 +59,6 @@ class Mesh final : public Shape {
   void buildHierarchy();
   template <class LeafFn>
   void traverse(const Ray& ray, float tMin, const float& tMax, LeafFn&& leaf) const;
-  Hit surfaceAt(uint32_t triangle, float t, float u, float v) const;
 
   MeshData data_;
   std::vector<Node> nodes_;

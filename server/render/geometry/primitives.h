@@ -32,9 +32,11 @@ class Sphere final : public Solid {
   Vec3 center() const { return center_; }
   float radius() const { return radius_; }
   uint32_t material() const { return material_; }
+  /// The surface where `ray` meets the sphere at t (for the fast tracer,
+  /// which finds t with its own kernels).
+  Hit surfaceAt(const Ray& ray, float t) const;
 
  private:
-  Hit surfaceAt(const Ray& ray, float t) const;
   Vec3 center_;
   float radius_;
   uint32_t material_;
@@ -56,9 +58,10 @@ class Plane final : public Solid {
 
   Vec3 point() const { return point_; }
   Vec3 normal() const { return normal_; }
+  /// The surface where `ray` meets the plane at t.
+  Hit surfaceAt(const Ray& ray, float t) const;
 
  private:
-  Hit surfaceAt(const Ray& ray, float t) const;
   Vec3 point_, normal_, uAxis_, vAxis_;
   uint32_t material_;
 };
@@ -74,6 +77,10 @@ class Triangle final : public Shape {
   std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax,
                                TraceCounters& counters) const override;
   Aabb bounds() const override;
+
+  const std::array<Vec3, 3>& vertices() const { return v_; }
+  /// The surface at ray parameter t and barycentrics (u, v) of vertices 1, 2.
+  Hit surfaceAt(float t, float u, float v) const;
 
  private:
   std::array<Vec3, 3> v_;

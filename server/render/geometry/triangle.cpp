@@ -15,8 +15,12 @@ std::optional<Hit> Triangle::intersect(const Ray& ray, float tMin, float tMax,
   ++counters.intersectionTests;
   detail::TriangleHit h;
   if (!detail::intersectTriangle(ray, v_[0], v_[1], v_[2], tMin, tMax, h)) return std::nullopt;
-  const Vec2 uv = uv_[0] * (1 - h.u - h.v) + uv_[1] * h.u + uv_[2] * h.v;
-  return Hit{h.t, normal_, uv, material_, 0};
+  return surfaceAt(h.t, h.u, h.v);
+}
+
+Hit Triangle::surfaceAt(float t, float u, float v) const {
+  const Vec2 uv = uv_[0] * (1 - u - v) + uv_[1] * u + uv_[2] * v;
+  return Hit{t, normal_, uv, material_, 0};
 }
 
 Aabb Triangle::bounds() const {

@@ -1,0 +1,125 @@
+#pragma once
+// BVH traversal, front to back, for one ray and for SIMD ray packets. The
+// caller's leaf function tests the primitives and narrows tMax.
+
+#include <span>
+
+#include "render/accel/bvh.h"
+#include "render/simd/lanes.h"
+
+namespace paprsek {
+
+/// A ray prepared for slab tests: reciprocal direction and its signs.
+struct SlabRay {
+  Vec3 origin, invDir;
+  std::array<bool, 3> negative;
+
+  explicit SlabRay(const Ray& r)
+      : origin(r.origin),
+        invDir{1.0f / r.dir.x, 1.0f / r.dir.y, 1.0f / r.dir.z},
+        negative{r.dir.x < 0, r.dir.y < 0, r.dir.z < 0} {}
+};
+
+/// Entry distance of the ray into the node's box within (tMin, tMax), or
+/// +infinity when it misses. NaNs (0 * inf) compare false and are ignored.
+inline float slabEntry(const BvhNode& n, const SlabRay& r, float tMin, float tMax) {
+  float t0x = (n.lo.x - r.origin.x) * r.invDir.x, t1x = (n.hi.x - r.origin.x) * r.invDir.x;
+  float t0y = (n.lo.y - r.origin.y) * r.invDir.y, t1y = (n.hi.y - r.origin.y) * r.invDir.y;
+  float t0z = (n.lo.z - r.origin.z) * r.invDir.z, t1z = (n.hi.z - r.origin.z) * r.invDir.z;
+  float enter = std::max(std::max(std::min(t0x, t1x), std::min(t0y, t1y)),
+                         std::max(std::min(t0z, t1z), tMin));
+  float exit = std::min(std::min(std::max(t0x, t1x), std::max(t0y, t1y)),
+                        std::min(std::max(t0z, t1z), tMax));
+  return enter <= exit ? enter : std::numeric_limits<float>::infinity();
+}
+
+/// Visits the leaves the ray reaches, nearer child first. leaf(slots,
+/// tMax) tests the primitives of bvh.order()[slots], may lower tMax and
+/// returns true to stop (any-hit queries).
+template <class LeafFn>
+void bvhTraverse(const Bvh& bvh, const Ray& ray, float tMin, float& tMax, LeafFn&& leaf) {
+  if (bvh.empty()) return;
+  const SlabRay r(ray);
+  const std::span<const BvhNode> nodes = bvh.nodes();
+  uint32_t stack[Bvh::kMaxDepth];
+  int top = 0;
+  uint32_t current = 0;
+  if (slabEntry(nodes[0], r, tMin, tMax) == std::numeric_limits<float>::infinity()) return;
+  for (;;) {
+    const BvhNode& n = nodes[current];
+    if (n.isLeaf()) {
+      if (leaf(bvh.order().subspan(n.offset, n.count), tMax)) return;
+    } else {
+      uint32_t nearChild = n.offset + (r.negative[n.axis] ? 1 : 0);
+      uint32_t farChild = n.offset + (r.negative[n.axis] ? 0 : 1);
+      float tNear = slabEntry(nodes[nearChild], r, tMin, tMax);
+      float tFar = slabEntry(nodes[farChild], r, tMin, tMax);
+      constexpr float kMiss = std::numeric_limits<float>::infinity();
+      if (tNear != kMiss) {
+        if (tFar != kMiss) stack[top++] = farChild;
+        current = nearChild;
+        continue;
+      }
+      if (tFar != kMiss) {
+        current = farChild;
+        continue;
+      }
+    }
+    // Pop, skipping nodes that a hit found meanwhile has put out of reach.
+    for (;;) {
+      if (top == 0) return;
+      current = stack[--top];
+      if (slabEntry(nodes[current], r, tMin, tMax) != std::numeric_limits<float>::infinity()) break;
+    }
+  }
+}
+
+/// A packet prepared for slab tests.
+template <int N>
+struct SlabPacket {
+  vfloat<N> ox, oy, oz, ix, iy, iz;
+  std::array<bool, 3> negative;  // of the first active lane: the packet's common order
+};
+
+template <int N>
+vmask<N> slabHit(const BvhNode& n, const SlabPacket<N>& p, const vfloat<N>& tMin,
+                 const vfloat<N>& tMax) {
+  vfloat<N> t0x = (n.lo.x - p.ox) * p.ix, t1x = (n.hi.x - p.ox) * p.ix;
+  vfloat<N> t0y = (n.lo.y - p.oy) * p.iy, t1y = (n.hi.y - p.oy) * p.iy;
+  vfloat<N> t0z = (n.lo.z - p.oz) * p.iz, t1z = (n.hi.z - p.oz) * p.iz;
+  vfloat<N> enter = stdx::max(stdx::max(stdx::min(t0x, t1x), stdx::min(t0y, t1y)),
+                              stdx::max(stdx::min(t0z, t1z), tMin));
+  vfloat<N> exit = stdx::min(stdx::min(stdx::max(t0x, t1x), stdx::max(t0y, t1y)),
+                             stdx::min(stdx::max(t0z, t1z), tMax));
+  return enter <= exit;
+}
+
+/// Packet traversal: a node is entered when any active lane's ray reaches
+/// it (thesis 3.1.6, rays on SIMD lanes sharing one walk of the tree).
+/// leaf(slots, active) tests the primitives for the active lanes, may lower
+/// tMax (the caller's, passed here by reference) and returns the lanes that
+/// are finished (any-hit); traversal ends when no lane is left.
+template <int N, class LeafFn>
+void bvhTraversePacket(const Bvh& bvh, const SlabPacket<N>& p, const vfloat<N>& tMin,
+                       const vfloat<N>& tMax, vmask<N> active, LeafFn&& leaf) {
+  if (bvh.empty() || stdx::none_of(active)) return;
+  const std::span<const BvhNode> nodes = bvh.nodes();
+  uint32_t stack[Bvh::kMaxDepth];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const BvhNode& n = nodes[stack[--top]];
+    vmask<N> reach = active && slabHit(n, p, tMin, tMax);
+    if (stdx::none_of(reach)) continue;
+    if (n.isLeaf()) {
+      active = active && !leaf(bvh.order().subspan(n.offset, n.count), reach);
+      if (stdx::none_of(active)) return;
+      continue;
+    }
+    bool neg = p.negative[n.axis];
+    stack[top++] = n.offset + (neg ? 0 : 1);  // far child first on the stack
+    stack[top++] = n.offset + (neg ? 1 : 0);
+  }
+}
+
+}  // namespace paprsek

@@ -1,0 +1,130 @@
+#include "render/fast/fast_scene.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "render/accel/bvh_traverse.h"
+#include "render/fast/fast_scene_impl.h"
+#include "render/fast/kernels.h"
+
+namespace paprsek {
+namespace {
+
+using fast::Kind;
+using fast::Part;
+using fast::Primitive;
+
+/// Splits one scene object into primitives: spheres, planes and triangles
+/// get specialised kernels, everything else is a generic primitive that
+/// calls its shape.
+void addObject(const World& world, size_t object, Part& part) {
+  const Shape* rest = world.scene().objects[object].shape.get();
+  const Vec3 o = world.offset(object);
+  const uint32_t id = uint32_t(object);
+  if (auto* s = dynamic_cast<const Sphere*>(rest)) {
+    part.bounded.push_back({Kind::Sphere, id, 0, s, o, s->center() + o, {s->radius(), 0, 0}, {}});
+  } else if (auto* p = dynamic_cast<const Plane*>(rest)) {
+    part.unbounded.push_back({Kind::Plane, id, 0, p, o, p->point() + o, p->normal(), {}});
+  } else if (auto* t = dynamic_cast<const Triangle*>(rest)) {
+    const auto& v = t->vertices();
+    part.bounded.push_back({Kind::Triangle, id, 0, t, o, v[0] + o, v[1] + o, v[2] + o});
+  } else if (auto* m = dynamic_cast<const Mesh*>(rest)) {
+    const MeshData& d = m->data();
+    for (uint32_t i = 0; i < d.triangles.size(); ++i) {
+      const auto& tri = d.triangles[i];
+      part.bounded.push_back({Kind::MeshTriangle, id, i, m, o, d.positions[tri[0]] + o,
+                              d.positions[tri[1]] + o, d.positions[tri[2]] + o});
+    }
+  } else {
+    const Shape* placed = world.placedShape(object).get();
+    Primitive g{Kind::Generic, id, 0, placed, o, {}, {}, {}};
+    (placed->bounds().isFinite() ? part.bounded : part.unbounded).push_back(g);
+  }
+}
+
+Aabb primitiveBounds(const Primitive& p) {
+  switch (p.kind) {
+    case Kind::Sphere: {
+      Vec3 r{std::fabs(p.b.x)};
+      return {p.a - r, p.a + r};
+    }
+    case Kind::Triangle:
+    case Kind::MeshTriangle: {
+      Aabb b;
+      b.extend(p.a), b.extend(p.b), b.extend(p.c);
+      return b;
+    }
+    default:
+      return p.shape->bounds();
+  }
+}
+
+std::shared_ptr<const Part> buildPart(const World& world, bool moving, const FastOptions& options) {
+  auto part = std::make_shared<Part>();
+  for (size_t i = 0; i < world.objectCount(); ++i)
+    if (world.scene().objects[i].motion.has_value() == moving) addObject(world, i, *part);
+  std::vector<Aabb> boxes;
+  boxes.reserve(part->bounded.size());
+  for (const Primitive& p : part->bounded) boxes.push_back(primitiveBounds(p));
+  part->accel = options.accel;
+  if (options.accel == AccelKind::KdTree)
+    part->kd = KdTree::build(boxes);
+  else
+    part->bvh = Bvh::build(boxes);
+  return part;
+}
+
+}  // namespace
+
+FastScene::FastScene(const World& world, const FastOptions& options, const FastScene* previous)
+    : impl_(std::make_unique<Impl>()) {
+  auto start = std::chrono::steady_clock::now();
+  bool reuse = previous && previous->impl_->scene == &world.scene() &&
+               previous->impl_->options.accel == options.accel;
+  impl_->scene = &world.scene();
+  impl_->options = options;
+  impl_->parts[0] = reuse ? previous->impl_->parts[0] : buildPart(world, false, options);
+  impl_->parts[1] = buildPart(world, true, options);
+  impl_->buildMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+FastScene::~FastScene() = default;
+FastScene::FastScene(FastScene&&) noexcept = default;
+FastScene& FastScene::operator=(FastScene&&) noexcept = default;
+
+size_t FastScene::primitiveCount() const {
+  size_t n = 0;
+  for (const auto& p : impl_->parts) n += p->bounded.size() + p->unbounded.size();
+  return n;
+}
+
+double FastScene::buildMs() const { return impl_->buildMs; }
+
+Hit FastScene::surface(const Ray& ray, const PrimHit& hit, float tMin) const {
+  const Primitive& p = impl_->primitive(hit.prim);
+  const Ray atRest{ray.origin - p.offset, ray.dir};
+  Hit h;
+  switch (p.kind) {
+    case Kind::Sphere: h = static_cast<const Sphere*>(p.shape)->surfaceAt(atRest, hit.t); break;
+    case Kind::Plane: h = static_cast<const Plane*>(p.shape)->surfaceAt(atRest, hit.t); break;
+    case Kind::Triangle:
+      h = static_cast<const Triangle*>(p.shape)->surfaceAt(hit.t, hit.u, hit.v);
+      break;
+    case Kind::MeshTriangle:
+      h = static_cast<const Mesh*>(p.shape)->surfaceAt(p.element, hit.t, hit.u, hit.v);
+      break;
+    case Kind::Generic: {
+      // Run the shape again with the window closed just past its hit: the
+      // same computation finds the same nearest hit, now with its details.
+      TraceCounters ignored;
+      float justPast = std::nextafter(hit.t, std::numeric_limits<float>::infinity());
+      h = p.shape->intersect(ray, tMin, justPast, ignored).value_or(Hit{hit.t, {0, 0, 1}, {}, 0, 0});
+      break;
+    }
+  }
+  h.object = p.object;
+  return h;
+}
+
+}  // namespace paprsek

@@ -1,0 +1,73 @@
+#pragma once
+// The scene compiled for fast tracing (thesis 3.1): every bounded object
+// and every mesh triangle in one acceleration structure, unbounded objects
+// (planes) beside it, specialised kernels per primitive kind, and
+// single-ray and packet queries for nearest and any hit.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "render/core/counters.h"
+#include "render/core/world.h"
+#include "render/fast/ray_packet.h"
+
+namespace paprsek {
+
+enum class AccelKind { Bvh, KdTree };
+
+struct FastOptions {
+  AccelKind accel = AccelKind::Bvh;
+};
+
+/// Nearest hit of one ray, before surface details are worked out.
+struct PrimHit {
+  float t = std::numeric_limits<float>::infinity();
+  int32_t prim = kNoPrimitive;
+  float u = 0, v = 0;  // triangle barycentrics
+};
+
+class FastScene {
+ public:
+  /// Compiles the world. With `previous` (the same scene and options at an
+  /// earlier time) the static objects' structure is shared, not rebuilt:
+  /// only moving objects are rebuilt each frame.
+  FastScene(const World& world, const FastOptions& options, const FastScene* previous = nullptr);
+  ~FastScene();
+  FastScene(FastScene&&) noexcept;
+  FastScene& operator=(FastScene&&) noexcept;
+
+  /// Nearest hit with tMin < t < hit.t; updates `hit` and returns true when found.
+  bool intersect(const Ray& ray, float tMin, PrimHit& hit, TraceCounters& c) const;
+  /// Any hit with tMin < t < tMax.
+  bool occluded(const Ray& ray, float tMin, float tMax, TraceCounters& c) const;
+
+  /// Nearest hits for the active lanes (tMin < t < tMax per lane); lanes
+  /// that hit get prim, u, v and a smaller tMax.
+  template <int N>
+  void intersect(RayPacket<N>& packet, vmask<N> active, TraceCounters& c) const;
+  /// Which active lanes have any hit in (tMin, tMax).
+  template <int N>
+  vmask<N> occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c) const;
+
+  /// The surface at a hit: normal, uv, material and object id. `tMin` is
+  /// the one the hit was found with.
+  Hit surface(const Ray& ray, const PrimHit& hit, float tMin = 0) const;
+
+  size_t primitiveCount() const;
+  double buildMs() const;
+
+ private:
+  struct Impl;
+  bool intersectPart(int part, const Ray& ray, float tMin, PrimHit& hit, TraceCounters& c) const;
+  bool occludedPart(int part, const Ray& ray, float tMin, float tMax, TraceCounters& c) const;
+  template <int N>
+  void intersectLanes(RayPacket<N>& r, vmask<N> active, int part, TraceCounters& c) const;
+  template <int N>
+  vmask<N> occludedLanes(const RayPacket<N>& r, vmask<N> active, int part, TraceCounters& c) const;
+
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace paprsek

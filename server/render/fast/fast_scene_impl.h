@@ -1,0 +1,59 @@
+#pragma once
+// FastScene's internals, shared by its build, single-ray and packet files.
+
+#include <memory>
+#include <vector>
+
+#include "render/accel/bvh.h"
+#include "render/accel/kdtree.h"
+#include "render/fast/fast_scene.h"
+#include "render/geometry/mesh.h"
+
+namespace paprsek::fast {
+
+enum class Kind : uint8_t { Sphere, Triangle, MeshTriangle, Plane, Generic };
+
+/// What a primitive's kernel needs, and where its surface details come from.
+struct Primitive {
+  Kind kind;
+  uint32_t object;       // scene object id
+  uint32_t element;      // triangle index within a mesh
+  const Shape* shape;    // the source shape (at rest; see offset) or, for generics, as placed
+  Vec3 offset;           // motion offset of the object at this frame
+  Vec3 a, b, c;          // sphere: a = centre, b.x = radius; triangle: vertices; plane: a = point, b = normal
+};
+
+/// One acceleration structure with its primitives: the static objects
+/// (built once per scene) or the moving ones (rebuilt every frame).
+struct Part {
+  std::vector<Primitive> bounded;    // indexed by the structure's leaves
+  std::vector<Primitive> unbounded;  // planes and infinite solids, tested by every ray
+  AccelKind accel = AccelKind::Bvh;
+  Bvh bvh;
+  KdTree kd;
+};
+
+/// Primitive ids in PrimHit: part (0 static, 1 moving) in bit 30,
+/// unbounded flag in bit 29, index below.
+constexpr int32_t kPartBit = 1 << 30;
+constexpr int32_t kUnboundedBit = 1 << 29;
+constexpr int32_t kIndexMask = kUnboundedBit - 1;
+
+}  // namespace paprsek::fast
+
+namespace paprsek {
+
+struct FastScene::Impl {
+  const Scene* scene = nullptr;
+  FastOptions options;
+  std::shared_ptr<const fast::Part> parts[2];  // static, moving
+  double buildMs = 0;
+
+  const fast::Primitive& primitive(int32_t id) const {
+    const fast::Part& part = *parts[(id & fast::kPartBit) ? 1 : 0];
+    int32_t index = id & fast::kIndexMask;
+    return (id & fast::kUnboundedBit) ? part.unbounded[size_t(index)] : part.bounded[size_t(index)];
+  }
+};
+
+}  // namespace paprsek

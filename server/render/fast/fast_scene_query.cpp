@@ -1,0 +1,71 @@
+// FastScene's single-ray queries: planes and infinite solids first (they
+// often bound the search), then the acceleration structures.
+
+#include "render/accel/bvh_traverse.h"
+#include "render/fast/fast_scene_impl.h"
+#include "render/fast/kernels.h"
+
+namespace paprsek {
+namespace {
+
+using fast::Part;
+using fast::Primitive;
+
+template <class LeafFn>
+void traverse(const Part& part, const Ray& ray, float tMin, float& tMax, LeafFn&& leaf) {
+  if (part.accel == AccelKind::Bvh) bvhTraverse(part.bvh, ray, tMin, tMax, leaf);
+  // The KD-tree path joins here once its traversal lands.
+}
+
+int32_t idOf(int partIndex, bool unbounded, size_t index) {
+  return (partIndex ? fast::kPartBit : 0) | (unbounded ? fast::kUnboundedBit : 0) | int32_t(index);
+}
+
+}  // namespace
+
+bool FastScene::intersectPart(int pi, const Ray& ray, float tMin, PrimHit& hit,
+                              TraceCounters& c) const {
+  const Part& part = *impl_->parts[pi];
+  bool found = false;
+  float tMax = hit.t;
+  traverse(part, ray, tMin, tMax, [&](std::span<const uint32_t> prims, float& limit) {
+    for (uint32_t index : prims)
+      found |= fast::testPrimitive(part.bounded[index], idOf(pi, false, index), ray, tMin, hit, c);
+    limit = hit.t;
+    return false;
+  });
+  return found;
+}
+
+bool FastScene::occludedPart(int pi, const Ray& ray, float tMin, float tMax,
+                             TraceCounters& c) const {
+  const Part& part = *impl_->parts[pi];
+  bool hit = false;
+  float limit = tMax;
+  traverse(part, ray, tMin, limit, [&](std::span<const uint32_t> prims, float&) {
+    for (uint32_t index : prims)
+      if (fast::occludesPrimitive(part.bounded[index], ray, tMin, tMax, c)) return hit = true;
+    return false;
+  });
+  return hit;
+}
+
+bool FastScene::intersect(const Ray& ray, float tMin, PrimHit& hit, TraceCounters& c) const {
+  bool found = false;
+  for (int pi = 0; pi < 2; ++pi) {
+    const Part& part = *impl_->parts[pi];
+    for (size_t i = 0; i < part.unbounded.size(); ++i)
+      found |= fast::testPrimitive(part.unbounded[i], idOf(pi, true, i), ray, tMin, hit, c);
+  }
+  for (int pi = 0; pi < 2; ++pi) found |= intersectPart(pi, ray, tMin, hit, c);
+  return found;
+}
+
+bool FastScene::occluded(const Ray& ray, float tMin, float tMax, TraceCounters& c) const {
+  for (const auto& part : impl_->parts)
+    for (const Primitive& p : part->unbounded)
+      if (fast::occludesPrimitive(p, ray, tMin, tMax, c)) return true;
+  return occludedPart(0, ray, tMin, tMax, c) || occludedPart(1, ray, tMin, tMax, c);
+}
+
+}  // namespace paprsek

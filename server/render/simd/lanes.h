@@ -1,0 +1,50 @@
+#pragma once
+// SIMD lanes written once over the lane count: fixed-size vectors of the
+// standard's data-parallel types (std::experimental::simd), which the
+// compiler maps onto AVX-512 (16 floats), AVX2 (8) or narrower registers.
+
+#include <experimental/simd>
+
+#if defined(__GNUC__) && !defined(__clang__)
+// GCC 12 takes the deliberately undefined register of AVX-512 intrinsics
+// (_mm512_undefined_ps, under std::experimental::sqrt) for an uninitialised
+// variable wherever it is inlined.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+
+namespace paprsek {
+
+namespace stdx = std::experimental;
+
+template <int N>
+using vfloat = stdx::fixed_size_simd<float, N>;
+template <int N>
+using vint = stdx::fixed_size_simd<int32_t, N>;
+template <int N>
+using vmask = typename vfloat<N>::mask_type;
+
+/// The widest packet this build's CPU target runs natively.
+#if defined(__AVX512F__)
+inline constexpr int kNativeLanes = 16;
+#elif defined(__AVX2__) || defined(__AVX__)
+inline constexpr int kNativeLanes = 8;
+#else
+inline constexpr int kNativeLanes = 4;
+#endif
+
+template <int N>
+using vimask = typename vint<N>::mask_type;
+
+/// The same lanes as a mask over int32 lanes (libstdc++ casts masks too).
+template <int N>
+inline vimask<N> toIntMask(const vmask<N>& m) {
+  return stdx::__proposed::static_simd_cast<vint<N>>(m);
+}
+
+template <int N>
+inline vmask<N> toFloatMask(const vimask<N>& m) {
+  return stdx::__proposed::static_simd_cast<vfloat<N>>(m);
+}
+
+}  // namespace paprsek
