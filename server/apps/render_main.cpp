@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <future>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct Options {
   bool stats = false;
   bool noShadows = false;
   bool noTextures = false;
+  TracerKind tracer = TracerKind::Fast;
+  AccelKind accel = AccelKind::Bvh;
+  int packet = 16;
 };
 
 /// Parses "WxH"; throws CLI::ValidationError naming the flag.
@@ -38,7 +42,8 @@ std::pair<int, int> parseSize(const std::string& text) {
   int w = 0, h = 0;
   char x = 0, rest = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X'))
-    throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + text + "'");
+    throw CLI::ValidationError("--size",
+                               "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + text + "'");
   return {w, h};
 }
 
@@ -56,8 +61,9 @@ Camera parseCamera(const std::string& text) {
     }
   }
   if (v.size() != 10)
-    throw CLI::ValidationError("--camera", "expected 10 numbers ex,ey,ez,tx,ty,tz,ux,uy,uz,fov, got " +
-                                               std::to_string(v.size()));
+    throw CLI::ValidationError(
+        "--camera",
+        "expected 10 numbers ex,ey,ez,tx,ty,tz,ux,uy,uz,fov, got " + std::to_string(v.size()));
   Vec3 eye{v[0], v[1], v[2]}, target{v[3], v[4], v[5]}, up{v[6], v[7], v[8]};
   if (auto error = Camera::lookAtError(eye, target, up, v[9]))
     throw CLI::ValidationError("--camera", *error);
@@ -72,8 +78,8 @@ Camera sceneCamera(const Scene& scene) {
 }
 
 /// Renders on a worker thread; after a second, shows progress on a terminal.
-FrameStats renderWithProgress(Renderer& renderer, const FrameRequest& request,
-                              FrameBuffers& out, ThreadPool& pool) {
+FrameStats renderWithProgress(Renderer& renderer, const FrameRequest& request, FrameBuffers& out,
+                              ThreadPool& pool) {
   std::atomic<size_t> done{0};
   auto result = std::async(std::launch::async,
                            [&] { return renderer.render(request, out, pool, nullptr, &done); });
@@ -98,6 +104,9 @@ int run(const Options& o) {
   s.samplesPerAxis = o.aa;
   s.shadows = !o.noShadows;
   s.textures = !o.noTextures;
+  s.tracer = o.tracer;
+  s.accel = o.accel;
+  s.packetWidth = o.packet;
   if (auto error = s.validate()) throw CLI::ValidationError("settings", *error);
 
   auto pool = makeThreadPool(o.threads);
@@ -125,7 +134,8 @@ int main(int argc, char** argv) {
   app.add_option("--aa", o.aa, "Anti-aliasing: N x N samples per pixel")
       ->check(CLI::Range(1, RenderSettings::kMaxSamplesPerAxis))
       ->capture_default_str();
-  app.add_option("--camera", o.camera, "Camera ex,ey,ez,tx,ty,tz,ux,uy,uz,fov (default: the scene's)");
+  app.add_option("--camera", o.camera,
+                 "Camera ex,ey,ez,tx,ty,tz,ux,uy,uz,fov (default: the scene's)");
   app.add_option("--time", o.time, "Animation time in seconds")->capture_default_str();
   app.add_option("--threads", o.threads, "Render threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
@@ -133,6 +143,17 @@ int main(int argc, char** argv) {
   app.add_flag("--stats", o.stats, "Print the frame statistics as JSON");
   app.add_flag("--no-shadows", o.noShadows, "Turn shadow rays off");
   app.add_flag("--no-textures", o.noTextures, "Turn textures off");
+  app.add_option("--tracer", o.tracer, "reference (thesis chapter 2) or fast (chapter 3.1)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, TracerKind>{
+          {"reference", TracerKind::Reference}, {"fast", TracerKind::Fast}}))
+      ->default_str("fast");
+  app.add_option("--accel", o.accel, "Fast tracer's acceleration structure: bvh or kdtree")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, AccelKind>{{"bvh", AccelKind::Bvh}, {"kdtree", AccelKind::KdTree}}))
+      ->default_str("bvh");
+  app.add_option("--packet", o.packet, "Rays per SIMD packet: 1 (single rays), 4, 8 or 16")
+      ->check(CLI::IsMember({1, 4, 8, 16}))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
     if (!std::isfinite(o.time)) throw CLI::ValidationError("--time", "must be a finite number");

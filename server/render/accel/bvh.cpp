@@ -84,8 +84,7 @@ class Builder {
         count += binCounts[size_t(b)];
         float cost = acc.surfaceArea() * float(count) + rightCost[size_t(b) + 1];
         if (count == 0 || count == r.size()) continue;
-        if (best.axis < 0 || cost < best.cost)
-          best = {axis, lo + float(b + 1) / scale, cost};
+        if (best.axis < 0 || cost < best.cost) best = {axis, lo + float(b + 1) / scale, cost};
       }
     }
     return best;
@@ -105,8 +104,9 @@ class Builder {
     Vec3 e = cb.extent();
     axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
     uint32_t mid = r.begin + r.size() / 2;
-    std::nth_element(order_.begin() + r.begin, order_.begin() + mid, order_.begin() + r.end,
-                     [&](uint32_t a, uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
+    std::nth_element(
+        order_.begin() + r.begin, order_.begin() + mid, order_.begin() + r.end,
+        [&](uint32_t a, uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
     return mid;
   }
 
@@ -131,8 +131,8 @@ class Builder {
     Split split = forced ? Split{} : bestSplit(r, centroidBoundsOf(r));
     if (split.axis >= 0) {
       float leafCost = options_.intersectionCost * float(r.size()) * bounds.surfaceArea();
-      float splitCost = options_.traversalCost * bounds.surfaceArea() +
-                        options_.intersectionCost * split.cost;
+      float splitCost =
+          options_.traversalCost * bounds.surfaceArea() + options_.intersectionCost * split.cost;
       if (splitCost >= leafCost && r.size() < kMaxLeaf) {
         makeLeaf(out.nodes[index], r);
         return;

@@ -25,7 +25,7 @@ static_assert(sizeof(BvhNode) == 32);
 struct BvhOptions {
   int maxLeafSize = 4;
   int bins = 16;
-  float traversalCost = 1.0f;    // relative to one primitive test
+  float traversalCost = 1.0f;  // relative to one primitive test
   float intersectionCost = 1.0f;
 };
 

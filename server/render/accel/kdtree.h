@@ -32,7 +32,7 @@ struct KdOptions {
   float traversalCost = 1.0f;
   float intersectionCost = 1.5f;
   float emptyBonus = 0.2f;  // SAH discount for cutting off empty space
-  int maxLeafSize = 4;       // nodes with at most this many primitives are leaves
+  int maxLeafSize = 4;      // nodes with at most this many primitives are leaves
   int maxDepth = 0;         // 0: 8 + 1.3 log2(N), the usual bound; capped at kMaxDepth
 };
 
@@ -41,8 +41,8 @@ class KdTree {
   static constexpr int kMaxDepth = 64;  // traversal stacks hold this many entries
 
   KdTree() = default;
-  /// Builds over primitives with the given bounds (finite; empty boxes are
-  /// skipped, as nothing can hit them). No primitives: an empty tree.
+  /// Builds over primitives with the given bounds (finite; empty or NaN
+  /// boxes are skipped, as nothing can hit them). None left: an empty tree.
   static KdTree build(std::span<const Aabb> boxes, const KdOptions& options = {});
 
   std::span<const KdNode> nodes() const { return nodes_; }

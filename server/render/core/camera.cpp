@@ -10,7 +10,8 @@ std::optional<std::string> Camera::lookAtError(Vec3 eye, Vec3 target, Vec3 up, f
   if (!(fovY > 0 && fovY < 180)) return "camera: fov must be in (0, 180) degrees";
   Vec3 f = target - eye;
   if (dot(f, f) < 1e-12f) return "camera: eye and target coincide";
-  if (length(cross(normalize(f), up)) < 1e-6f) return "camera: up is parallel to the view direction";
+  if (length(cross(normalize(f), up)) < 1e-6f)
+    return "camera: up is parallel to the view direction";
   return std::nullopt;
 }
 

@@ -27,6 +27,7 @@ class Camera {
   Vec3 right() const { return right_; }
   Vec3 up() const { return up_; }
   float fovY() const { return fovY_; }
+  float tanHalfFov() const { return tanHalfFov_; }
 
  private:
   Camera() = default;

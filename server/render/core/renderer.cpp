@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "render/core/tracer.h"
+#include "render/fast/fast_tracer.h"
 
 namespace paprsek {
 namespace {
@@ -11,18 +12,6 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-struct TileRect {
-  int x0, y0, x1, y1;
-};
-
-TileRect tileRect(size_t index, int width, int height) {
-  int tilesX = (width + Renderer::kTileSize - 1) / Renderer::kTileSize;
-  int tx = int(index % size_t(tilesX)), ty = int(index / size_t(tilesX));
-  int x0 = tx * Renderer::kTileSize, y0 = ty * Renderer::kTileSize;
-  return {x0, y0, std::min(x0 + Renderer::kTileSize, width),
-          std::min(y0 + Renderer::kTileSize, height)};
 }
 
 /// One pixel: the mean of N x N regularly placed primary rays.
@@ -43,13 +32,15 @@ Color renderPixel(const World& world, const FrameRequest& req, int x, int y, Tra
 
 Renderer::Renderer(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {}
 
-size_t Renderer::tileCount(int width, int height) {
-  return size_t((width + kTileSize - 1) / kTileSize) * size_t((height + kTileSize - 1) / kTileSize);
-}
-
-const World& Renderer::worldAt(double time) {
-  if (!world_ || (scene_->animated() && world_->time() != time)) world_.emplace(*scene_, time);
-  return *world_;
+void Renderer::prepare(double time, const RenderSettings& settings) {
+  bool moved = !world_ || (scene_->animated() && world_->time() != time);
+  if (moved) world_.emplace(*scene_, time);
+  if (settings.tracer != TracerKind::Fast) return;
+  FastOptions options{settings.accel};
+  if (fast_ && !moved && fast_->options().accel == options.accel) return;
+  const FastScene* previous = fast_ ? &*fast_ : nullptr;
+  FastScene next(*world_, options, previous);
+  fast_.emplace(std::move(next));
 }
 
 FrameStats Renderer::render(const FrameRequest& request, FrameBuffers& out, ThreadPool& pool,
@@ -58,20 +49,27 @@ FrameStats Renderer::render(const FrameRequest& request, FrameBuffers& out, Thre
   FrameStats stats;
   const RenderSettings& s = request.settings;
   stats.width = s.width, stats.height = s.height;
-  const World& world = worldAt(request.time);
+  prepare(request.time, s);
+  const World& world = *world_;
   out.image.resize(s.width, s.height);
   stats.precomputeMs = millisecondsSince(start);
 
   auto traceStart = Clock::now();
   size_t tiles = tileCount(s.width, s.height);
   tileCounters_.assign(tiles, TraceCounters{});
+  std::optional<FastTracer> fast;
+  if (s.tracer == TracerKind::Fast) fast.emplace(*fast_, world, request);
   pool.parallelFor(tiles, [&](size_t index) {
     if (cancel && cancel->cancelled()) return;
     TileRect r = tileRect(index, s.width, s.height);
     TraceCounters local;
-    for (int y = r.y0; y < r.y1; ++y)
-      for (int x = r.x0; x < r.x1; ++x)
-        storeColor(out.image.at(x, y), renderPixel(world, request, x, y, local));
+    if (fast) {
+      fast->renderTile(r, out.image, local);
+    } else {
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x)
+          storeColor(out.image.at(x, y), renderPixel(world, request, x, y, local));
+    }
     tileCounters_[index] = local;
     if (tilesDone) tilesDone->fetch_add(1, std::memory_order_relaxed);
   });

@@ -10,14 +10,14 @@
 #include "render/core/cancel.h"
 #include "render/core/frame.h"
 #include "render/core/thread_pool.h"
+#include "render/core/tile.h"
 #include "render/core/world.h"
+#include "render/fast/fast_scene.h"
 
 namespace paprsek {
 
 class Renderer {
  public:
-  static constexpr int kTileSize = 16;
-
   explicit Renderer(std::shared_ptr<const Scene> scene);
 
   /// Renders one frame into `out` on `pool`. Returns early, marked
@@ -27,14 +27,17 @@ class Renderer {
   FrameStats render(const FrameRequest& request, FrameBuffers& out, ThreadPool& pool,
                     const CancelToken* cancel = nullptr, std::atomic<size_t>* tilesDone = nullptr);
 
-  static size_t tileCount(int width, int height);
+  static size_t tileCount(int width, int height) { return paprsek::tileCount(width, height); }
   const Scene& scene() const { return *scene_; }
 
  private:
-  const World& worldAt(double time);
+  /// Brings the per-frame scene forms up to `time` (thesis 3.1.1: what is
+  /// constant during a frame is prepared once, and again only when it changes).
+  void prepare(double time, const RenderSettings& settings);
 
   std::shared_ptr<const Scene> scene_;
   std::optional<World> world_;
+  std::optional<FastScene> fast_;
   std::vector<TraceCounters> tileCounters_;  // reused: one slot per tile
 };
 

@@ -18,6 +18,8 @@ std::optional<std::string> RenderSettings::validate() const {
   if (auto e = outOfRange("height", height, 1, kMaxDimension)) return e;
   if (auto e = outOfRange("max depth", maxDepth, 0, kMaxDepth)) return e;
   if (auto e = outOfRange("samples per axis", samplesPerAxis, 1, kMaxSamplesPerAxis)) return e;
+  if (packetWidth != 1 && packetWidth != 4 && packetWidth != 8 && packetWidth != 16)
+    return "packet width: expected 1, 4, 8 or 16, got " + std::to_string(packetWidth);
   return std::nullopt;
 }
 

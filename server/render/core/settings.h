@@ -7,6 +7,12 @@
 
 namespace paprsek {
 
+/// Which tracer renders: the straightforward reference (thesis chapter 2,
+/// kept to test the fast paths against) or the fast one (chapter 3.1).
+enum class TracerKind { Reference, Fast };
+/// The fast tracer's acceleration structure (thesis 3.1.3).
+enum class AccelKind { Bvh, KdTree };
+
 struct RenderSettings {
   static constexpr int kMaxDimension = 8192;
   static constexpr int kMaxDepth = 16;
@@ -18,6 +24,13 @@ struct RenderSettings {
   int samplesPerAxis = 1;  // anti-aliasing: N x N samples per pixel
   bool shadows = true;
   bool textures = true;
+
+  // The fast tracer and each of its techniques, so their effects can be
+  // measured one by one.
+  TracerKind tracer = TracerKind::Fast;
+  AccelKind accel = AccelKind::Bvh;
+  int packetWidth = 16;     // rays per SIMD packet: 1 (single rays), 4, 8 or 16
+  bool shadowCache = true;  // test each light's last occluder first (thesis 3.1.5)
 
   /// Nothing when the settings are usable, else what is wrong with which field.
   std::optional<std::string> validate() const;

@@ -90,9 +90,8 @@ class StdThreadPool final : public ThreadPool {
     for (;;) {
       wake_.wait(lock, [&] { return stopping_ || hasWork(); });
       if (stopping_) return;
-      std::shared_ptr<Job> job = *std::find_if(jobs_.begin(), jobs_.end(), [](const auto& j) {
-        return j->next.load() < j->count;
-      });
+      std::shared_ptr<Job> job = *std::find_if(
+          jobs_.begin(), jobs_.end(), [](const auto& j) { return j->next.load() < j->count; });
       lock.unlock();
       runIndices(*job);
       lock.lock();

@@ -37,6 +37,11 @@ struct Bounce {
 int secondaryRays(const Ray& ray, const Hit& hit, const Material& material,
                   std::array<Bounce, 2>& out);
 
+/// The normal turned towards the side the ray came from.
+inline Vec3 facingNormal(const Ray& ray, const Hit& hit) {
+  return dot(hit.normal, ray.dir) > 0 ? -hit.normal : hit.normal;
+}
+
 /// Refraction direction (thesis 2.3.3) for unit d and unit n facing against
 /// d, eta = n1 / n2; nothing on total internal reflection.
 std::optional<Vec3> refractDirection(Vec3 d, Vec3 n, float eta);

@@ -20,24 +20,32 @@ using fast::Primitive;
 void addObject(const World& world, size_t object, Part& part) {
   const Shape* rest = world.scene().objects[object].shape.get();
   const Vec3 o = world.offset(object);
-  const uint32_t id = uint32_t(object);
+  auto make = [&](Kind kind, const Shape* shape, uint32_t material, Vec3 a, Vec3 b, Vec3 c,
+                  uint32_t element = 0) {
+    return Primitive{kind,     uint32_t(object),
+                     element,  shape,
+                     o,        a,
+                     b,        c,
+                     material, world.material(material).texture != nullptr};
+  };
   if (auto* s = dynamic_cast<const Sphere*>(rest)) {
-    part.bounded.push_back({Kind::Sphere, id, 0, s, o, s->center() + o, {s->radius(), 0, 0}, {}});
+    part.bounded.push_back(
+        make(Kind::Sphere, s, s->material(), s->center() + o, {s->radius(), 0, 0}, {}));
   } else if (auto* p = dynamic_cast<const Plane*>(rest)) {
-    part.unbounded.push_back({Kind::Plane, id, 0, p, o, p->point() + o, p->normal(), {}});
+    part.unbounded.push_back(make(Kind::Plane, p, p->material(), p->point() + o, p->normal(), {}));
   } else if (auto* t = dynamic_cast<const Triangle*>(rest)) {
     const auto& v = t->vertices();
-    part.bounded.push_back({Kind::Triangle, id, 0, t, o, v[0] + o, v[1] + o, v[2] + o});
+    part.bounded.push_back(make(Kind::Triangle, t, t->material(), v[0] + o, v[1] + o, v[2] + o));
   } else if (auto* m = dynamic_cast<const Mesh*>(rest)) {
     const MeshData& d = m->data();
     for (uint32_t i = 0; i < d.triangles.size(); ++i) {
       const auto& tri = d.triangles[i];
-      part.bounded.push_back({Kind::MeshTriangle, id, i, m, o, d.positions[tri[0]] + o,
-                              d.positions[tri[1]] + o, d.positions[tri[2]] + o});
+      part.bounded.push_back(make(Kind::MeshTriangle, m, m->material(), d.positions[tri[0]] + o,
+                                  d.positions[tri[1]] + o, d.positions[tri[2]] + o, i));
     }
   } else {
     const Shape* placed = world.placedShape(object).get();
-    Primitive g{Kind::Generic, id, 0, placed, o, {}, {}, {}};
+    Primitive g{Kind::Generic, uint32_t(object), 0, placed, o, {}, {}, {}, 0, true};
     (placed->bounds().isFinite() ? part.bounded : part.unbounded).push_back(g);
   }
 }
@@ -100,14 +108,30 @@ size_t FastScene::primitiveCount() const {
 }
 
 double FastScene::buildMs() const { return impl_->buildMs; }
+const FastOptions& FastScene::options() const { return impl_->options; }
+
+Hit FastScene::shadingSurface(const Ray& ray, const PrimHit& hit, float tMin,
+                              bool texturesOn) const {
+  const Primitive& p = impl_->primitive(hit.prim);
+  if (texturesOn && p.textured) return surface(ray, hit, tMin);
+  // Untextured spheres and planes: the normal is all shading needs.
+  if (p.kind == Kind::Sphere)
+    return {hit.t, normalize(ray.at(hit.t) - p.a), {}, p.material, p.object};
+  if (p.kind == Kind::Plane) return {hit.t, p.b, {}, p.material, p.object};
+  return surface(ray, hit, tMin);
+}
 
 Hit FastScene::surface(const Ray& ray, const PrimHit& hit, float tMin) const {
   const Primitive& p = impl_->primitive(hit.prim);
   const Ray atRest{ray.origin - p.offset, ray.dir};
   Hit h;
   switch (p.kind) {
-    case Kind::Sphere: h = static_cast<const Sphere*>(p.shape)->surfaceAt(atRest, hit.t); break;
-    case Kind::Plane: h = static_cast<const Plane*>(p.shape)->surfaceAt(atRest, hit.t); break;
+    case Kind::Sphere:
+      h = static_cast<const Sphere*>(p.shape)->surfaceAt(atRest, hit.t);
+      break;
+    case Kind::Plane:
+      h = static_cast<const Plane*>(p.shape)->surfaceAt(atRest, hit.t);
+      break;
     case Kind::Triangle:
       h = static_cast<const Triangle*>(p.shape)->surfaceAt(hit.t, hit.u, hit.v);
       break;
@@ -119,7 +143,8 @@ Hit FastScene::surface(const Ray& ray, const PrimHit& hit, float tMin) const {
       // same computation finds the same nearest hit, now with its details.
       TraceCounters ignored;
       float justPast = std::nextafter(hit.t, std::numeric_limits<float>::infinity());
-      h = p.shape->intersect(ray, tMin, justPast, ignored).value_or(Hit{hit.t, {0, 0, 1}, {}, 0, 0});
+      h = p.shape->intersect(ray, tMin, justPast, ignored)
+              .value_or(Hit{hit.t, {0, 0, 1}, {}, 0, 0});
       break;
     }
   }

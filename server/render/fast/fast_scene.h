@@ -10,12 +10,11 @@
 #include <vector>
 
 #include "render/core/counters.h"
+#include "render/core/settings.h"
 #include "render/core/world.h"
 #include "render/fast/ray_packet.h"
 
 namespace paprsek {
-
-enum class AccelKind { Bvh, KdTree };
 
 struct FastOptions {
   AccelKind accel = AccelKind::Bvh;
@@ -26,6 +25,14 @@ struct PrimHit {
   float t = std::numeric_limits<float>::infinity();
   int32_t prim = kNoPrimitive;
   float u = 0, v = 0;  // triangle barycentrics
+};
+
+/// Surface details of a packet's hits, lane by lane.
+template <int N>
+struct SurfacePacket {
+  vfloat<N> nx{0.0f}, ny{0.0f}, nz{0.0f};  // unit normal, as Hit::normal
+  vfloat<N> u{0.0f}, v{0.0f};              // texture coordinates, where a texture needs them
+  vint<N> material{0};
 };
 
 class FastScene {
@@ -47,15 +54,29 @@ class FastScene {
   /// that hit get prim, u, v and a smaller tMax.
   template <int N>
   void intersect(RayPacket<N>& packet, vmask<N> active, TraceCounters& c) const;
-  /// Which active lanes have any hit in (tMin, tMax).
+  /// Which active lanes have any hit in (tMin, tMax). With `blocker`, the
+  /// primitive it names is tested first, and it is set to the occluder
+  /// found, or cleared when that primitive blocked none of these lanes (the
+  /// shadow cache of thesis 3.1.5; kNoPrimitive to start).
   template <int N>
-  vmask<N> occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c) const;
+  vmask<N> occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,
+                    int32_t* blocker = nullptr) const;
 
   /// The surface at a hit: normal, uv, material and object id. `tMin` is
   /// the one the hit was found with.
   Hit surface(const Ray& ray, const PrimHit& hit, float tMin = 0) const;
+  /// As surface(), but leaves out the texture coordinates when shading
+  /// will not sample a texture (untextured material, or textures off).
+  Hit shadingSurface(const Ray& ray, const PrimHit& hit, float tMin, bool texturesOn) const;
+
+  /// shadingSurface() for the lanes in `hit` of a packet whose tMax, prim,
+  /// u and v hold its hits. Lanes on the same primitive are done together.
+  template <int N>
+  void shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool texturesOn,
+                       SurfacePacket<N>& out) const;
 
   size_t primitiveCount() const;
+  const FastOptions& options() const;
   double buildMs() const;
 
  private:

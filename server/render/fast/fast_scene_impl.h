@@ -16,11 +16,14 @@ enum class Kind : uint8_t { Sphere, Triangle, MeshTriangle, Plane, Generic };
 /// What a primitive's kernel needs, and where its surface details come from.
 struct Primitive {
   Kind kind;
-  uint32_t object;       // scene object id
-  uint32_t element;      // triangle index within a mesh
-  const Shape* shape;    // the source shape (at rest; see offset) or, for generics, as placed
-  Vec3 offset;           // motion offset of the object at this frame
-  Vec3 a, b, c;          // sphere: a = centre, b.x = radius; triangle: vertices; plane: a = point, b = normal
+  uint32_t object;     // scene object id
+  uint32_t element;    // triangle index within a mesh
+  const Shape* shape;  // the source shape (at rest; see offset) or, for generics, as placed
+  Vec3 offset;         // motion offset of the object at this frame
+  Vec3 a, b,
+      c;  // sphere: a = centre, b.x = radius; triangle: vertices; plane: a = point, b = normal
+  uint32_t material = 0;  // sphere, plane and triangle primitives: their material
+  bool textured = false;  // that material has a texture (shading then needs uv)
 };
 
 /// One acceleration structure with its primitives: the static objects

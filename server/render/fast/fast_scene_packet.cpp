@@ -54,18 +54,35 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
 }
 
 template <int N>
-vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c) const {
+vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,
+                             int32_t* blocker) const {
   vmask<N> blocked(false);
   if (stdx::none_of(active)) return blocked;
   RayPacket<N> r = packet;  // hits shorten its tMax; the caller's stays as given
-  for (const auto& part : impl_->parts)
-    for (const fast::Primitive& p : part->unbounded) {
-      blocked = blocked || fast::testPacket(p, 0, r, active && !blocked, c);
-      if (stdx::all_of(blocked || !active)) return blocked;
-    }
+  auto test = [&](const fast::Primitive& p, int32_t id, vmask<N> lanes) {
+    const vmask<N> h = fast::testPacket(p, id, r, lanes && !blocked, c);
+    if (stdx::none_of(h)) return;
+    blocked = blocked || h;
+    if (blocker) *blocker = id;
+  };
+  auto done = [&](vmask<N> lanes) { return stdx::all_of(blocked || !lanes); };
+  // Shadow cache (thesis 3.1.5): the last occluder first; neighbouring
+  // pixels are mostly shadowed by the same object.
+  if (blocker && *blocker != kNoPrimitive) {
+    test(impl_->primitive(*blocker), *blocker, active);
+    if (done(active)) return blocked;
+    if (stdx::none_of(blocked)) *blocker = kNoPrimitive;  // a lit region: stop paying for it
+  }
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
-    vmask<N> open = active && !blocked;
+    for (uint32_t i = 0; i < part.unbounded.size(); ++i) {
+      test(part.unbounded[i], idOf(pi, true, i), active);
+      if (done(active)) return blocked;
+    }
+  }
+  for (int pi = 0; pi < 2; ++pi) {
+    const Part& part = *impl_->parts[pi];
+    const vmask<N> open = active && !blocked;
     if (stdx::none_of(open)) break;
     if (part.accel != AccelKind::Bvh) {
       blocked = blocked || occludedLanes(r, open, pi, c);
@@ -73,8 +90,8 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
     }
     forEachLeaf(part, r, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) {
-        blocked = blocked || fast::testPacket(part.bounded[index], 0, r, reach && !blocked, c);
-        if (stdx::all_of(blocked || !reach)) break;
+        test(part.bounded[index], idOf(pi, false, index), reach);
+        if (done(reach)) break;
       }
       return blocked;
     });
@@ -97,14 +114,54 @@ vmask<N> FastScene::occludedLanes(const RayPacket<N>& r, vmask<N> active, int pa
                                   TraceCounters& c) const {
   vmask<N> blocked(false);
   for (int lane = 0; lane < N; ++lane)
-    if (active[lane]) blocked[lane] = occludedPart(part, r.ray(lane), r.tMin[lane], r.tMax[lane], c);
+    if (active[lane])
+      blocked[lane] = occludedPart(part, r.ray(lane), r.tMin[lane], r.tMax[lane], c);
   return blocked;
 }
 
-#define PAPRSEK_PACKET_WIDTH(N)                                                              \
-  template void FastScene::intersect<N>(RayPacket<N>&, vmask<N>, TraceCounters&) const;     \
-  template vmask<N> FastScene::occluded<N>(const RayPacket<N>&, vmask<N>, TraceCounters&)   \
-      const;
+template <int N>
+void FastScene::shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool texturesOn,
+                                SurfacePacket<N>& out) const {
+  vimask<N> remaining = toIntMask<N>(hit);
+  while (stdx::any_of(remaining)) {
+    const int32_t id = r.prim[stdx::find_first_set(remaining)];
+    const vimask<N> same = remaining && r.prim == id;
+    remaining = remaining && !same;
+    const fast::Primitive& p = impl_->primitive(id);
+    const vmask<N> lanes = toFloatMask<N>(same);
+    const bool needsUv = texturesOn && p.textured;
+    if (p.kind == fast::Kind::Sphere && !needsUv) {
+      // normalize(P - centre) on all lanes of this sphere at once.
+      const vfloat<N> x = r.ox + r.dx * r.tMax - p.a.x, y = r.oy + r.dy * r.tMax - p.a.y,
+                      z = r.oz + r.dz * r.tMax - p.a.z;
+      const vfloat<N> len = stdx::sqrt(x * x + y * y + z * z);
+      where(lanes, out.nx) = x / len;
+      where(lanes, out.ny) = y / len;
+      where(lanes, out.nz) = z / len;
+      where(same, out.material) = int32_t(p.material);
+    } else if (p.kind == fast::Kind::Plane && !needsUv) {
+      where(lanes, out.nx) = p.b.x;
+      where(lanes, out.ny) = p.b.y;
+      where(lanes, out.nz) = p.b.z;
+      where(same, out.material) = int32_t(p.material);
+    } else {
+      for (int lane = 0; lane < N; ++lane) {
+        if (!same[lane]) continue;
+        const Hit h = surface(r.ray(lane), {r.tMax[lane], id, r.u[lane], r.v[lane]}, r.tMin[lane]);
+        out.nx[lane] = h.normal.x, out.ny[lane] = h.normal.y, out.nz[lane] = h.normal.z;
+        out.u[lane] = h.uv.x, out.v[lane] = h.uv.y;
+        out.material[lane] = int32_t(h.material);
+      }
+    }
+  }
+}
+
+#define PAPRSEK_PACKET_WIDTH(N)                                                           \
+  template void FastScene::intersect<N>(RayPacket<N>&, vmask<N>, TraceCounters&) const;   \
+  template vmask<N> FastScene::occluded<N>(const RayPacket<N>&, vmask<N>, TraceCounters&, \
+                                           int32_t*) const;                               \
+  template void FastScene::shadingSurfaces<N>(const RayPacket<N>&, vmask<N>, bool,        \
+                                              SurfacePacket<N>&) const;
 PAPRSEK_PACKET_WIDTH(4)
 PAPRSEK_PACKET_WIDTH(8)
 PAPRSEK_PACKET_WIDTH(16)

@@ -2,6 +2,7 @@
 // often bound the search), then the acceleration structures.
 
 #include "render/accel/bvh_traverse.h"
+#include "render/accel/kdtree_traverse.h"
 #include "render/fast/fast_scene_impl.h"
 #include "render/fast/kernels.h"
 
@@ -13,8 +14,10 @@ using fast::Primitive;
 
 template <class LeafFn>
 void traverse(const Part& part, const Ray& ray, float tMin, float& tMax, LeafFn&& leaf) {
-  if (part.accel == AccelKind::Bvh) bvhTraverse(part.bvh, ray, tMin, tMax, leaf);
-  // The KD-tree path joins here once its traversal lands.
+  if (part.accel == AccelKind::Bvh)
+    bvhTraverse(part.bvh, ray, tMin, tMax, leaf);
+  else
+    kdTraverse(part.kd, ray, tMin, tMax, leaf);
 }
 
 int32_t idOf(int partIndex, bool unbounded, size_t index) {

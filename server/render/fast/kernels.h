@@ -11,8 +11,7 @@
 namespace paprsek::fast {
 
 /// Nearest root of the sphere in (tMin, tMax), or NaN-free false.
-inline bool sphereHit(const Ray& ray, Vec3 center, float radius, float tMin, float tMax,
-                      float& t) {
+inline bool sphereHit(const Ray& ray, Vec3 center, float radius, float tMin, float tMax, float& t) {
   const Vec3 oc = ray.origin - center;
   const float a = dot(ray.dir, ray.dir);
   const float b = dot(oc, ray.dir);

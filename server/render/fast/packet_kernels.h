@@ -84,10 +84,16 @@ vmask<N> testPacket(const Primitive& p, int32_t id, RayPacket<N>& r, vmask<N> ac
   vfloat<N> t(0.0f), u(0.0f), v(0.0f);
   vmask<N> hit;
   switch (p.kind) {
-    case Kind::Sphere: hit = active && sphereHits(r, p.a, p.b.x, t); break;
-    case Kind::Plane: hit = active && planeHits(r, p.a, p.b, t); break;
+    case Kind::Sphere:
+      hit = active && sphereHits(r, p.a, p.b.x, t);
+      break;
+    case Kind::Plane:
+      hit = active && planeHits(r, p.a, p.b, t);
+      break;
     case Kind::Triangle:
-    case Kind::MeshTriangle: hit = active && triangleHits(r, p.a, p.b, p.c, t, u, v); break;
+    case Kind::MeshTriangle:
+      hit = active && triangleHits(r, p.a, p.b, p.c, t, u, v);
+      break;
     case Kind::Generic: {
       hit = vmask<N>(false);
       for (int lane = 0; lane < N; ++lane) {

@@ -18,8 +18,8 @@ struct RayPacket {
   vfloat<N> dx, dy, dz;  // unit directions
   vfloat<N> tMin{0.0f};
   vfloat<N> tMax{std::numeric_limits<float>::infinity()};  // shrinks to the nearest hit
-  vint<N> prim{kNoPrimitive};  // primitive hit, kNoPrimitive for none
-  vfloat<N> u{0.0f}, v{0.0f};  // triangle barycentrics of the hit
+  vint<N> prim{kNoPrimitive};                              // primitive hit, kNoPrimitive for none
+  vfloat<N> u{0.0f}, v{0.0f};                              // triangle barycentrics of the hit
 
   void set(int lane, const Ray& r) {
     ox[lane] = r.origin.x, oy[lane] = r.origin.y, oz[lane] = r.origin.z;

@@ -58,6 +58,7 @@ class Plane final : public Solid {
 
   Vec3 point() const { return point_; }
   Vec3 normal() const { return normal_; }
+  uint32_t material() const { return material_; }
   /// The surface where `ray` meets the plane at t.
   Hit surfaceAt(const Ray& ray, float t) const;
 
@@ -79,6 +80,7 @@ class Triangle final : public Shape {
   Aabb bounds() const override;
 
   const std::array<Vec3, 3>& vertices() const { return v_; }
+  uint32_t material() const { return material_; }
   /// The surface at ray parameter t and barycentrics (u, v) of vertices 1, 2.
   Hit surfaceAt(float t, float u, float v) const;
 

@@ -31,7 +31,8 @@ vfloat<N> log2Positive(const vfloat<N>& x) {
   where(toIntMask<N>(high), e) = e + 1;
   const vfloat<N> s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
   const vfloat<N> series =
-      1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9 + s2 * (1.0f / 11)))));
+      1.0f +
+      s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9 + s2 * (1.0f / 11)))));
   constexpr float kTwoOverLn2 = 2.8853900817779268f;  // 2 / ln 2
   return stdx::static_simd_cast<vfloat<N>>(e) + s * series * kTwoOverLn2;
 }
@@ -43,7 +44,10 @@ vfloat<N> exp2Fast(vfloat<N> y) {
   const vfloat<N> whole = stdx::round(y);
   const vfloat<N> f = (y - whole) * 0.69314718055994531f;  // in [-ln2/2, ln2/2]
   const vfloat<N> p =
-      1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
+      1.0f +
+      f * (1.0f + f * (0.5f + f * (1.0f / 6 +
+                                   f * (1.0f / 24 +
+                                        f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
   const vint<N> e = stdx::static_simd_cast<vint<N>>(whole);
   vfloat<N> scaled = p * asFloat<N>((stdx::clamp(e, vint<N>(-126), vint<N>(127)) + 127) << 23);
   where(y <= -126.0f, scaled) = 0.0f;

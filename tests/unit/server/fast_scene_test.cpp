@@ -23,12 +23,14 @@ std::vector<Ray> sampleRays(const Scene& scene, int count, uint32_t seed) {
   const CameraSpec& c = scene.camera;
   auto camera = Camera::lookAt(c.eye, c.target, c.up, c.fovY);
   std::vector<Ray> rays;
-  for (int i = 0; i < count / 2; ++i) rays.push_back(camera->ray(unit(rng) * 320, unit(rng) * 240, 320, 240));
+  for (int i = 0; i < count / 2; ++i)
+    rays.push_back(camera->ray(unit(rng) * 320, unit(rng) * 240, 320, 240));
   float spread = length(c.target - c.eye);
   while (int(rays.size()) < count) {
     Vec3 d{sym(rng), sym(rng), sym(rng)};
     if (dot(d, d) < 1e-3f) continue;
-    Vec3 o = lerp(c.eye, c.target, unit(rng)) + Vec3{sym(rng), sym(rng), sym(rng)} * (0.3f * spread);
+    Vec3 o =
+        lerp(c.eye, c.target, unit(rng)) + Vec3{sym(rng), sym(rng), sym(rng)} * (0.3f * spread);
     rays.push_back({o, normalize(d)});
   }
   return rays;

@@ -46,6 +46,7 @@ TEST(Renderer, CountsRaysByKind) {
   auto scene = twoBallScene();
   FrameRequest req = request(40, 30);
   req.settings.samplesPerAxis = 2;
+  req.settings.tracer = TracerKind::Reference;
   FrameBuffers out;
   auto pool = makeThreadPool(2);
   FrameStats s = Renderer(scene).render(req, out, *pool);

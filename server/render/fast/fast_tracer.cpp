@@ -1,0 +1,112 @@
+#include "render/fast/fast_tracer.h"
+
+#include "render/core/tracer_impl.h"
+#include "render/fast/packet_shader.h"
+
+namespace paprsek {
+namespace {
+
+/// FastScene behind the scalar tracer's query interface.
+struct FastQueries {
+  const FastScene& scene;
+
+  std::optional<Hit> intersect(const Ray& r, float tMin, float tMax, TraceCounters& c) const {
+    PrimHit h;
+    h.t = tMax;
+    if (!scene.intersect(r, tMin, h, c)) return std::nullopt;
+    return scene.surface(r, h, tMin);
+  }
+  bool occluded(const Ray& r, float tMin, float tMax, TraceCounters& c) const {
+    return scene.occluded(r, tMin, tMax, c);
+  }
+};
+
+/// Packet footprints on the image: 4x4, 4x2 or 2x2 pixels.
+constexpr int blockWidth(int n) { return n >= 8 ? 4 : 2; }
+
+/// Camera::ray for every lane at once: image points (px, py) in pixels.
+template <int N>
+RayPacket<N> primaryRays(const Camera& cam, const vfloat<N>& px, const vfloat<N>& py, int width,
+                         int height) {
+  const float aspect = float(width) / float(height), t = cam.tanHalfFov();
+  const vfloat<N> sx = (2.0f * px / float(width) - 1.0f) * t * aspect;
+  const vfloat<N> sy = (1.0f - 2.0f * py / float(height)) * t;
+  const Vec3 f = cam.forward(), r = cam.right(), u = cam.up();
+  RayPacket<N> p;
+  p.dx = f.x + r.x * sx + u.x * sy;
+  p.dy = f.y + r.y * sx + u.y * sy;
+  p.dz = f.z + r.z * sx + u.z * sy;
+  const vfloat<N> len = stdx::sqrt(p.dx * p.dx + p.dy * p.dy + p.dz * p.dz);
+  p.dx /= len, p.dy /= len, p.dz /= len;
+  p.ox = cam.eye().x, p.oy = cam.eye().y, p.oz = cam.eye().z;
+  return p;
+}
+
+}  // namespace
+
+void FastTracer::renderTile(const TileRect& tile, Image8& image, TraceCounters& counters) const {
+  switch (request_.settings.packetWidth) {
+    case 4:
+      renderPackets<4>(tile, image, counters);
+      break;
+    case 8:
+      renderPackets<8>(tile, image, counters);
+      break;
+    case 16:
+      renderPackets<16>(tile, image, counters);
+      break;
+    default:
+      renderSingleRays(tile, image, counters);
+      break;
+  }
+}
+
+void FastTracer::renderSingleRays(const TileRect& tile, Image8& image,
+                                  TraceCounters& counters) const {
+  const RenderSettings& s = request_.settings;
+  const FastQueries queries{scene_};
+  const int n = s.samplesPerAxis;
+  for (int y = tile.y0; y < tile.y1; ++y)
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      Color sum;
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          float px = float(x) + (float(i) + 0.5f) / float(n);
+          float py = float(y) + (float(j) + 0.5f) / float(n);
+          Ray ray = request_.camera.ray(px, py, s.width, s.height);
+          sum += detail::traceRayWith(queries, world_, ray, 0, RayKind::Primary, s, counters);
+        }
+      storeColor(image.at(x, y), sum / float(n * n));
+    }
+}
+
+template <int N>
+void FastTracer::renderPackets(const TileRect& tile, Image8& image, TraceCounters& counters) const {
+  const RenderSettings& s = request_.settings;
+  const PacketShader<N> shader(scene_, world_, s, counters);
+  constexpr int bw = blockWidth(N), bh = N / bw;
+  const int n = s.samplesPerAxis;
+  const float inv = 1.0f / float(n * n);
+  const vfloat<N> laneX([](int lane) { return float(lane % bw); });
+  const vfloat<N> laneY([](int lane) { return float(lane / bw); });
+  for (int by = tile.y0; by < tile.y1; by += bh)
+    for (int bx = tile.x0; bx < tile.x1; bx += bw) {
+      vmask<N> inside(false);
+      for (int lane = 0; lane < N; ++lane)
+        inside[lane] = bx + lane % bw < tile.x1 && by + lane / bw < tile.y1;
+      ColorPacket<N> sum;
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const vfloat<N> px = laneX + (float(bx) + (float(i) + 0.5f) / float(n));
+          const vfloat<N> py = laneY + (float(by) + (float(j) + 0.5f) / float(n));
+          const RayPacket<N> rays = primaryRays<N>(request_.camera, px, py, s.width, s.height);
+          sum.addScaled(shader.trace(rays, inside, 0, RayKind::Primary), vfloat<N>(1.0f), inside);
+        }
+      for (int lane = 0; lane < N; ++lane)
+        if (inside[lane])
+          storeColor(image.at(bx + lane % bw, by + lane / bw),
+                     Color{sum.r[lane], sum.g[lane], sum.b[lane]} * inv);
+    }
+}
+
+}  // namespace paprsek

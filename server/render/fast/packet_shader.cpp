@@ -1,0 +1,186 @@
+#include "render/fast/packet_shader.h"
+
+namespace paprsek {
+namespace {
+
+template <int N>
+uint64_t lanes(const vmask<N>& m) {
+  return uint64_t(stdx::popcount(m));
+}
+
+template <int N>
+void countRays(RayKind kind, const vmask<N>& active, TraceCounters& c) {
+  uint64_t n = lanes<N>(active);
+  switch (kind) {
+    case RayKind::Primary:
+      c.primaryRays += n;
+      break;
+    case RayKind::Reflection:
+      c.reflectionRays += n;
+      break;
+    case RayKind::Refraction:
+      c.refractionRays += n;
+      break;
+  }
+}
+
+/// A fresh packet from per-lane origins and directions.
+template <int N>
+RayPacket<N> packetFrom(const vfloat<N>& ox, const vfloat<N>& oy, const vfloat<N>& oz,
+                        const vfloat<N>& dx, const vfloat<N>& dy, const vfloat<N>& dz) {
+  RayPacket<N> p;
+  p.ox = ox, p.oy = oy, p.oz = oz, p.dx = dx, p.dy = dy, p.dz = dz;
+  return p;
+}
+
+}  // namespace
+
+template <int N>
+ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active, int depth,
+                                      RayKind kind) const {
+  countRays<N>(kind, active, counters_);
+  RayPacket<N> r = rays;
+  scene_.intersect(r, active, counters_);
+  const vmask<N> hit = active && toFloatMask<N>(r.prim != kNoPrimitive);
+  ColorPacket<N> color;
+  const Color bg = world_.scene().background;
+  where(!hit, color.r) = bg.x;
+  where(!hit, color.g) = bg.y;
+  where(!hit, color.b) = bg.z;
+  if (stdx::none_of(hit)) return color;
+
+  Surface s{};  // lanes without a hit stay zero
+  gather(r, hit, s);
+  ColorPacket<N> local = shadeLocal(r, hit, s);
+  const vfloat<N> keep = 1.0f - s.kr - s.kt;
+  where(hit, color.r) = local.r * keep;
+  where(hit, color.g) = local.g * keep;
+  where(hit, color.b) = local.b * keep;
+  if (depth < settings_.maxDepth) addBounces(r, hit, s, depth, color);
+  return color;
+}
+
+template <int N>
+void PacketShader<N>::gather(const RayPacket<N>& r, vmask<N> hit, Surface& s) const {
+  SurfacePacket<N> sp;
+  scene_.shadingSurfaces(r, hit, settings_.textures, sp);
+  s.px = r.ox + r.dx * r.tMax, s.py = r.oy + r.dy * r.tMax, s.pz = r.oz + r.dz * r.tMax;
+  // Face the normal towards the ray (the reference's facingNormal).
+  const vfloat<N> dn = sp.nx * r.dx + sp.ny * r.dy + sp.nz * r.dz;
+  s.entering = dn < 0;
+  s.nx = sp.nx, s.ny = sp.ny, s.nz = sp.nz;
+  where(dn > 0, s.nx) = -sp.nx;
+  where(dn > 0, s.ny) = -sp.ny;
+  where(dn > 0, s.nz) = -sp.nz;
+  // Material constants, once per distinct material in the packet.
+  vimask<N> remaining = toIntMask<N>(hit);
+  while (stdx::any_of(remaining)) {
+    const int32_t id = sp.material[stdx::find_first_set(remaining)];
+    const vimask<N> same = remaining && sp.material == id;
+    remaining = remaining && !same;
+    const vmask<N> lanes = toFloatMask<N>(same);
+    const Material& m = world_.material(uint32_t(id));
+    if (m.texture && settings_.textures) {
+      for (int lane = 0; lane < N; ++lane) {
+        if (!lanes[lane]) continue;
+        const Color c = m.surfaceColor({sp.u[lane], sp.v[lane]}, true);
+        s.cr[lane] = c.x, s.cg[lane] = c.y, s.cb[lane] = c.z;
+      }
+    } else {
+      where(lanes, s.cr) = m.color.x;
+      where(lanes, s.cg) = m.color.y;
+      where(lanes, s.cb) = m.color.z;
+    }
+    where(lanes, s.sr) = m.specularColor.x;
+    where(lanes, s.sg) = m.specularColor.y;
+    where(lanes, s.sb) = m.specularColor.z;
+    where(lanes, s.ka) = m.ambient;
+    where(lanes, s.kd) = m.diffuse;
+    where(lanes, s.ks) = m.specular;
+    where(lanes, s.shininess) = m.shininess;
+    where(lanes, s.kr) = m.reflectivity;
+    where(lanes, s.kt) = m.transparency;
+    where(lanes, s.ior) = m.ior;
+  }
+}
+
+template <int N>
+ColorPacket<N> PacketShader<N>::shadeLocal(const RayPacket<N>& r, vmask<N> hit,
+                                           const Surface& s) const {
+  const Color amb = world_.scene().ambient;
+  ColorPacket<N> c;
+  c.r = amb.x * s.cr * s.ka, c.g = amb.y * s.cg * s.ka, c.b = amb.z * s.cb * s.ka;
+  for (size_t li = 0; li < world_.lights().size(); ++li) {
+    const LightAt& light = world_.lights()[li];
+    vfloat<N> lx = light.position.x - s.px, ly = light.position.y - s.py,
+              lz = light.position.z - s.pz;
+    const vfloat<N> distance = stdx::sqrt(lx * lx + ly * ly + lz * lz);
+    lx /= distance, ly /= distance, lz /= distance;
+    const vfloat<N> nl = s.nx * lx + s.ny * ly + s.nz * lz;
+    vmask<N> lit = hit && nl > 0;  // a light behind the surface needs no shadow ray
+    if (stdx::none_of(lit)) continue;
+    if (settings_.shadows) {
+      counters_.shadowRays += lanes<N>(lit);
+      RayPacket<N> shadow = packetFrom<N>(s.px + s.nx * kRayEpsilon, s.py + s.ny * kRayEpsilon,
+                                          s.pz + s.nz * kRayEpsilon, lx, ly, lz);
+      shadow.tMax = distance - kRayEpsilon;
+      int32_t* cache = settings_.shadowCache ? &lastBlocker_[li] : nullptr;
+      lit = lit && !scene_.occluded(shadow, lit, counters_, cache);
+      if (stdx::none_of(lit)) continue;
+    }
+    const Color rad = light.radiance;
+    const vfloat<N> diffuse = s.kd * nl;
+    where(lit, c.r) = c.r + rad.x * s.cr * diffuse;
+    where(lit, c.g) = c.g + rad.y * s.cg * diffuse;
+    where(lit, c.b) = c.b + rad.z * s.cb * diffuse;
+    // R = reflect(-l, n) = 2 (n.l) n - l; highlight (R.V)^shininess with V = -d.
+    const vfloat<N> rv = -((2.0f * nl * s.nx - lx) * r.dx + (2.0f * nl * s.ny - ly) * r.dy +
+                           (2.0f * nl * s.nz - lz) * r.dz);
+    const vmask<N> shiny = lit && s.ks > 0 && rv > 0;
+    if (stdx::none_of(shiny)) continue;
+    const vfloat<N> spec = s.ks * powPositive<N>(rv, s.shininess);
+    where(shiny, c.r) = c.r + rad.x * s.sr * spec;
+    where(shiny, c.g) = c.g + rad.y * s.sg * spec;
+    where(shiny, c.b) = c.b + rad.z * s.sb * spec;
+  }
+  return c;
+}
+
+template <int N>
+void PacketShader<N>::addBounces(const RayPacket<N>& r, vmask<N> hit, const Surface& s, int depth,
+                                 ColorPacket<N>& color) const {
+  vfloat<N> kr = s.kr;
+  const vmask<N> transparent = hit && s.kt > 0;
+  if (stdx::any_of(transparent)) {
+    // refractDirection, lane-wise (thesis 2.3.3).
+    vfloat<N> eta = s.ior;
+    where(s.entering, eta) = 1.0f / s.ior;
+    const vfloat<N> c1 = -(s.nx * r.dx + s.ny * r.dy + s.nz * r.dz);
+    const vfloat<N> radicand = 1.0f - eta * eta * (1.0f - c1 * c1);
+    const vmask<N> total = transparent && radicand < 0;  // total internal reflection
+    where(total, kr) = kr + s.kt;
+    const vmask<N> through = transparent && !total;
+    if (stdx::any_of(through)) {
+      const vfloat<N> k = eta * c1 - stdx::sqrt(stdx::max(radicand, vfloat<N>(0.0f)));
+      vfloat<N> tx = r.dx * eta + s.nx * k, ty = r.dy * eta + s.ny * k, tz = r.dz * eta + s.nz * k;
+      const vfloat<N> len = stdx::sqrt(tx * tx + ty * ty + tz * tz);
+      tx /= len, ty /= len, tz /= len;
+      RayPacket<N> refracted = packetFrom<N>(s.px - s.nx * kRayEpsilon, s.py - s.ny * kRayEpsilon,
+                                             s.pz - s.nz * kRayEpsilon, tx, ty, tz);
+      color.addScaled(trace(refracted, through, depth + 1, RayKind::Refraction), s.kt, through);
+    }
+  }
+  const vmask<N> mirror = hit && kr > 0;
+  if (stdx::none_of(mirror)) return;
+  const vfloat<N> dn2 = 2.0f * (r.dx * s.nx + r.dy * s.ny + r.dz * s.nz);
+  RayPacket<N> reflected =
+      packetFrom<N>(s.px + s.nx * kRayEpsilon, s.py + s.ny * kRayEpsilon, s.pz + s.nz * kRayEpsilon,
+                    r.dx - s.nx * dn2, r.dy - s.ny * dn2, r.dz - s.nz * dn2);
+  color.addScaled(trace(reflected, mirror, depth + 1, RayKind::Reflection), kr, mirror);
+}
+
+template class PacketShader<4>;
+template class PacketShader<8>;
+template class PacketShader<16>;
+
+}  // namespace paprsek

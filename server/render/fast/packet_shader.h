@@ -1,0 +1,64 @@
+#pragma once
+// Whitted shading of a whole packet on SIMD lanes: the reference tracer's
+// formulas (render/core/tracer_impl.h) lane by lane, with the per-lane
+// surface look-ups (normals, materials, textures) gathered in between.
+
+#include <boost/container/small_vector.hpp>
+
+#include "render/core/tracer.h"
+#include "render/fast/fast_scene.h"
+#include "render/simd/math.h"
+
+namespace paprsek {
+
+template <int N>
+struct ColorPacket {
+  vfloat<N> r{0.0f}, g{0.0f}, b{0.0f};
+
+  void addScaled(const ColorPacket& o, const vfloat<N>& w, const vmask<N>& lanes) {
+    where(lanes, r) = r + o.r * w;
+    where(lanes, g) = g + o.g * w;
+    where(lanes, b) = b + o.b * w;
+  }
+};
+
+template <int N>
+class PacketShader {
+ public:
+  PacketShader(const FastScene& scene, const World& world, const RenderSettings& settings,
+               TraceCounters& counters)
+      : scene_(scene),
+        world_(world),
+        settings_(settings),
+        counters_(counters),
+        lastBlocker_(world.lights().size(), kNoPrimitive) {}
+
+  /// Colours seen along the active lanes' rays after `depth` bounces.
+  ColorPacket<N> trace(const RayPacket<N>& rays, vmask<N> active, int depth, RayKind kind) const;
+
+ private:
+  /// What shading needs at each lane's hit, gathered from the scene.
+  struct Surface {
+    vfloat<N> px, py, pz;  // hit point
+    vfloat<N> nx, ny, nz;  // unit normal facing the ray
+    vfloat<N> cr, cg, cb;  // surface colour (texture or material colour)
+    vfloat<N> sr, sg, sb;  // specular colour
+    vfloat<N> ka, kd, ks, shininess, kr, kt, ior;
+    vmask<N> entering;  // the ray enters the surface's solid
+  };
+
+  void gather(const RayPacket<N>& r, vmask<N> hit, Surface& s) const;
+  ColorPacket<N> shadeLocal(const RayPacket<N>& r, vmask<N> hit, const Surface& s) const;
+  void addBounces(const RayPacket<N>& r, vmask<N> hit, const Surface& s, int depth,
+                  ColorPacket<N>& color) const;
+
+  const FastScene& scene_;
+  const World& world_;
+  const RenderSettings& settings_;
+  TraceCounters& counters_;
+  /// The shadow cache: per light, the primitive that last blocked one of
+  /// its shadow rays in this tile.
+  mutable boost::container::small_vector<int32_t, 8> lastBlocker_;
+};
+
+}  // namespace paprsek

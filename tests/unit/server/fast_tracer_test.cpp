@@ -1,0 +1,123 @@
+// The fast tracer's pictures against the reference tracer's: within 1/255
+// per channel on at least 99.9% of pixels, for every shipped scene, lane
+// width and acceleration structure.
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "render/core/renderer.h"
+#include "render/scene/scene_loader.h"
+
+namespace paprsek {
+namespace {
+
+const std::filesystem::path kScenes = std::filesystem::path(PAPRSEK_SOURCE_DIR) / "scenes";
+
+struct Variant {
+  int packetWidth;
+  AccelKind accel;
+  int samples;
+};
+
+/// Fraction of pixels with some channel more than 1/255 off.
+double fractionOff(const Image8& a, const Image8& b) {
+  size_t off = 0;
+  for (size_t i = 0; i < a.pixels.size(); i += 3) {
+    bool bad = false;
+    for (size_t c = 0; c < 3; ++c) bad |= std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])) > 1;
+    off += bad;
+  }
+  return double(off) / double(a.pixels.size() / 3);
+}
+
+class FastMatchesReference : public testing::TestWithParam<const char*> {};
+
+TEST_P(FastMatchesReference, OnEveryVariant) {
+  auto scene =
+      std::make_shared<const Scene>(loadScene(kScenes / (std::string(GetParam()) + ".json")));
+  const CameraSpec& c = scene->camera;
+  FrameRequest request{*Camera::lookAt(c.eye, c.target, c.up, c.fovY), {}, 1.3};
+  request.settings.width = 150;
+  request.settings.height = 100;
+  request.settings.maxDepth = scene->maxDepth;
+  request.settings.tracer = TracerKind::Reference;
+  auto pool = makeThreadPool(0);
+  FrameBuffers reference;
+  Renderer(scene).render(request, reference, *pool);
+
+  request.settings.tracer = TracerKind::Fast;
+  for (Variant v : {Variant{1, AccelKind::Bvh, 1}, Variant{4, AccelKind::Bvh, 1},
+                    Variant{8, AccelKind::Bvh, 1}, Variant{16, AccelKind::Bvh, 1},
+                    Variant{16, AccelKind::KdTree, 1}, Variant{1, AccelKind::KdTree, 1}}) {
+    request.settings.packetWidth = v.packetWidth;
+    request.settings.accel = v.accel;
+    FrameBuffers fast;
+    Renderer(scene).render(request, fast, *pool);
+    EXPECT_LE(fractionOff(fast.image, reference.image), 0.001)
+        << GetParam() << ": packet width " << v.packetWidth << ", "
+        << (v.accel == AccelKind::Bvh ? "BVH" : "KD-tree");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, FastMatchesReference,
+                         testing::Values("spheres", "mirrors", "textured", "csg", "glass", "mesh"),
+                         [](const auto& param) { return std::string(param.param); });
+
+TEST(FastTracer, AntiAliasedFramesMatchTheReferenceToo) {
+  auto scene = std::make_shared<const Scene>(loadScene(kScenes / "csg.json"));
+  const CameraSpec& c = scene->camera;
+  FrameRequest request{*Camera::lookAt(c.eye, c.target, c.up, c.fovY), {}, 0};
+  request.settings.width = 64;
+  request.settings.height = 48;
+  request.settings.samplesPerAxis = 3;
+  request.settings.tracer = TracerKind::Reference;
+  auto pool = makeThreadPool(0);
+  FrameBuffers reference, fast;
+  Renderer(scene).render(request, reference, *pool);
+  request.settings.tracer = TracerKind::Fast;
+  FrameStats stats = Renderer(scene).render(request, fast, *pool);
+  EXPECT_EQ(stats.counters.primaryRays, 64u * 48u * 9u);
+  EXPECT_LE(fractionOff(fast.image, reference.image), 0.001);
+}
+
+}  // namespace
+}  // namespace paprsek
+
+namespace paprsek {
+namespace {
+
+struct Rendered {
+  Image8 image;
+  FrameStats stats;
+};
+
+Rendered renderScene(const char* name, void (*tweak)(RenderSettings&)) {
+  static std::map<std::string, std::shared_ptr<const Scene>> cache;
+  auto& scene = cache[name];
+  if (!scene)
+    scene = std::make_shared<const Scene>(loadScene(kScenes / (std::string(name) + ".json")));
+  const CameraSpec& c = scene->camera;
+  FrameRequest request{*Camera::lookAt(c.eye, c.target, c.up, c.fovY), {}, 0};
+  request.settings.width = 160;
+  request.settings.height = 120;
+  request.settings.maxDepth = scene->maxDepth;
+  tweak(request.settings);
+  auto pool = makeThreadPool(1);
+  FrameBuffers out;
+  FrameStats stats = Renderer(scene).render(request, out, *pool);
+  return {out.image, stats};
+}
+
+// In the room of scene 2 a shadowed packet is stopped by the cached sphere
+// before the five walls are tried.
+TEST(Techniques, ShadowCacheKeepsThePictureAndSavesTests) {
+  Rendered on = renderScene("mirrors", [](RenderSettings&) {});
+  Rendered off = renderScene("mirrors", [](RenderSettings& s) { s.shadowCache = false; });
+  EXPECT_EQ(on.image.pixels, off.image.pixels);
+  EXPECT_EQ(on.stats.counters.shadowRays, off.stats.counters.shadowRays);
+  EXPECT_LT(on.stats.counters.intersectionTests, off.stats.counters.intersectionTests);
+}
+
+}  // namespace
+}  // namespace paprsek
