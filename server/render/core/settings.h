@@ -30,7 +30,10 @@ struct RenderSettings {
   TracerKind tracer = TracerKind::Fast;
   AccelKind accel = AccelKind::Bvh;
   int packetWidth = 16;     // rays per SIMD packet: 1 (single rays), 4, 8 or 16
-  bool shadowCache = true;  // test each light's last occluder first (thesis 3.1.5)
+  // Test each light's last occluder first (thesis 3.1.5). Off by default:
+  // with a BVH and shadow volumes it costs more tests than it saves.
+  bool shadowCache = false;
+  bool shadowVolumes = true;  // skip occluders that cannot lie between light and point (3.1.5)
 
   /// Nothing when the settings are usable, else what is wrong with which field.
   std::optional<std::string> validate() const;

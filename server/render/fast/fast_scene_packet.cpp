@@ -18,6 +18,19 @@ SlabPacket<N> slabPacket(const RayPacket<N>& r, vmask<N> active) {
   return p;
 }
 
+/// Lanes whose origin is not strictly on the light's side of the plane:
+/// only their way to the light can cross it (a segment between two points
+/// strictly on one side stays there).
+template <int N>
+vmask<N> acrossPlane(const RayPacket<N>& r, const fast::Primitive& plane, Vec3 light) {
+  const Vec3 p = plane.a, n = plane.b;
+  const float lightSide = dot(light - p, n);
+  const vfloat<N> side = (r.ox - p.x) * n.x + (r.oy - p.y) * n.y + (r.oz - p.z) * n.z;
+  if (lightSide > 0) return side <= 0;
+  if (lightSide < 0) return side >= 0;
+  return side == side;  // the light is on the plane: every lane may cross
+}
+
 int32_t idOf(int partIndex, bool unbounded, uint32_t index) {
   return (partIndex ? fast::kPartBit : 0) | (unbounded ? fast::kUnboundedBit : 0) | int32_t(index);
 }
@@ -55,7 +68,8 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
 
 template <int N>
 vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,
-                             int32_t* blocker) const {
+                             ShadowHints hints) const {
+  int32_t* blocker = hints.blocker;
   vmask<N> blocked(false);
   if (stdx::none_of(active)) return blocked;
   RayPacket<N> r = packet;  // hits shorten its tMax; the caller's stays as given
@@ -76,7 +90,11 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
     for (uint32_t i = 0; i < part.unbounded.size(); ++i) {
-      test(part.unbounded[i], idOf(pi, true, i), active);
+      const fast::Primitive& p = part.unbounded[i];
+      vmask<N> lanes = active;
+      if (hints.light && p.kind == fast::Kind::Plane)
+        lanes = lanes && acrossPlane(r, p, *hints.light);
+      test(p, idOf(pi, true, i), lanes);
       if (done(active)) return blocked;
     }
   }
@@ -159,7 +177,7 @@ void FastScene::shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool textur
 #define PAPRSEK_PACKET_WIDTH(N)                                                           \
   template void FastScene::intersect<N>(RayPacket<N>&, vmask<N>, TraceCounters&) const;   \
   template vmask<N> FastScene::occluded<N>(const RayPacket<N>&, vmask<N>, TraceCounters&, \
-                                           int32_t*) const;                               \
+                                           ShadowHints) const;                            \
   template void FastScene::shadingSurfaces<N>(const RayPacket<N>&, vmask<N>, bool,        \
                                               SurfacePacket<N>&) const;
 PAPRSEK_PACKET_WIDTH(4)

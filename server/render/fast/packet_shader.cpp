@@ -124,8 +124,10 @@ ColorPacket<N> PacketShader<N>::shadeLocal(const RayPacket<N>& r, vmask<N> hit,
       RayPacket<N> shadow = packetFrom<N>(s.px + s.nx * kRayEpsilon, s.py + s.ny * kRayEpsilon,
                                           s.pz + s.nz * kRayEpsilon, lx, ly, lz);
       shadow.tMax = distance - kRayEpsilon;
-      int32_t* cache = settings_.shadowCache ? &lastBlocker_[li] : nullptr;
-      lit = lit && !scene_.occluded(shadow, lit, counters_, cache);
+      FastScene::ShadowHints hints;
+      if (settings_.shadowCache) hints.blocker = &lastBlocker_[li];
+      if (settings_.shadowVolumes) hints.light = &light.position;
+      lit = lit && !scene_.occluded(shadow, lit, counters_, hints);
       if (stdx::none_of(lit)) continue;
     }
     const Color rad = light.radiance;

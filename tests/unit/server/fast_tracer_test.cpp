@@ -109,14 +109,37 @@ Rendered renderScene(const char* name, void (*tweak)(RenderSettings&)) {
   return {out.image, stats};
 }
 
-// In the room of scene 2 a shadowed packet is stopped by the cached sphere
-// before the five walls are tried.
+// In the room of scene 2 (walls not skipped by shadow volumes) a shadowed
+// packet is stopped by the cached sphere before the five walls are tried.
 TEST(Techniques, ShadowCacheKeepsThePictureAndSavesTests) {
-  Rendered on = renderScene("mirrors", [](RenderSettings&) {});
-  Rendered off = renderScene("mirrors", [](RenderSettings& s) { s.shadowCache = false; });
+  Rendered on = renderScene("mirrors", [](RenderSettings& s) {
+    s.shadowVolumes = false;
+    s.shadowCache = true;
+  });
+  Rendered off = renderScene("mirrors", [](RenderSettings& s) {
+    s.shadowVolumes = false;
+    s.shadowCache = false;
+  });
   EXPECT_EQ(on.image.pixels, off.image.pixels);
   EXPECT_EQ(on.stats.counters.shadowRays, off.stats.counters.shadowRays);
   EXPECT_LT(on.stats.counters.intersectionTests, off.stats.counters.intersectionTests);
+}
+
+}  // namespace
+}  // namespace paprsek
+
+namespace paprsek {
+namespace {
+
+// Scene 2's lights are inside its room of planes: no wall can shadow them.
+TEST(Techniques, ShadowVolumesKeepThePictureAndSkipTheWalls) {
+  Rendered on = renderScene("mirrors", [](RenderSettings&) {});
+  Rendered off = renderScene("mirrors", [](RenderSettings& s) { s.shadowVolumes = false; });
+  EXPECT_EQ(on.image.pixels, off.image.pixels);
+  EXPECT_EQ(on.stats.counters.shadowRays, off.stats.counters.shadowRays);
+  // Five walls per shadow ray no longer tested.
+  EXPECT_LT(on.stats.counters.intersectionTests + 4 * on.stats.counters.shadowRays,
+            off.stats.counters.intersectionTests);
 }
 
 }  // namespace
