@@ -13,6 +13,7 @@ option(PAPRSEK_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(PAPRSEK_WERROR "Treat warnings as errors" OFF)
 set(PAPRSEK_SANITIZE "" CACHE STRING "Sanitizers: '', 'address' (ASan+UBSan) or 'thread'")
 option(PAPRSEK_TESTS "Build the tests" ON)
+option(PAPRSEK_BENCH "Build the benchmark program paprsek-bench" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
@@ -21,6 +22,9 @@ include(Dependencies)
 
 add_subdirectory(common)
 add_subdirectory(server)
+if(PAPRSEK_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(PAPRSEK_TESTS)
   enable_testing()

@@ -1,7 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Paprsek builds, tests and runs with.
 # Idempotent: only missing packages are installed. Runs as root, or through sudo.
+# --bench also installs what paprsek-bench and its report need: Embree (the
+# reference kernels), the Stanford bunny (glmark2-data) and matplotlib.
 set -euo pipefail
+
+bench=0
+for arg in "$@"; do
+  case "$arg" in
+    --bench) bench=1 ;;
+    *) echo "setup: unknown option: $arg (known: --bench)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake ninja-build pkg-config clang lld libclang-rt-14-dev
@@ -14,6 +24,9 @@ packages=(
   xvfb xauth mesa-utils libgl1-mesa-dri
   python3
 )
+if [ "$bench" -eq 1 ]; then
+  packages+=(libembree-dev glmark2-data python3-matplotlib)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

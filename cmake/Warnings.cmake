@@ -13,4 +13,9 @@ if(PAPRSEK_WERROR)
 endif()
 if(PAPRSEK_NATIVE)
   target_compile_options(paprsek_options INTERFACE -march=native)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 15)
+    # clang 14 miscompiles libstdc++ 12's std::experimental::simd masked
+    # assignment (where(mask, v) = x) on AVX-512 registers: stay on AVX2.
+    target_compile_options(paprsek_options INTERFACE -mno-avx512f)
+  endif()
 endif()

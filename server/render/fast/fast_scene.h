@@ -35,6 +35,18 @@ struct SurfacePacket {
   vint<N> material{0};
 };
 
+/// What a shadow query may know beyond its rays (thesis 3.1.5).
+struct ShadowHints {
+  /// Shadow cache: the primitive named is tested first; it is set to the
+  /// occluder found, or cleared when it blocked none of the lanes
+  /// (kNoPrimitive to start).
+  int32_t* blocker = nullptr;
+  /// Shadow volumes: the light the rays go to. A plane can only block a
+  /// ray whose origin lies on the other side of it from the light, so
+  /// the others skip it.
+  const Vec3* light = nullptr;
+};
+
 class FastScene {
  public:
   /// Compiles the world. With `previous` (the same scene and options at an
@@ -54,22 +66,10 @@ class FastScene {
   /// that hit get prim, u, v and a smaller tMax.
   template <int N>
   void intersect(RayPacket<N>& packet, vmask<N> active, TraceCounters& c) const;
-  /// What a shadow query may know beyond its rays (thesis 3.1.5).
-  struct ShadowHints {
-    /// Shadow cache: the primitive named is tested first; it is set to the
-    /// occluder found, or cleared when it blocked none of the lanes
-    /// (kNoPrimitive to start).
-    int32_t* blocker = nullptr;
-    /// Shadow volumes: the light the rays go to. A plane can only block a
-    /// ray whose origin lies on the other side of it from the light, so
-    /// the others skip it.
-    const Vec3* light = nullptr;
-  };
-
   /// Which active lanes have any hit in (tMin, tMax).
   template <int N>
   vmask<N> occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,
-                    ShadowHints hints = {}) const;
+                    ShadowHints hints = ShadowHints{}) const;
 
   /// The surface at a hit: normal, uv, material and object id. `tMin` is
   /// the one the hit was found with.

@@ -124,7 +124,7 @@ ColorPacket<N> PacketShader<N>::shadeLocal(const RayPacket<N>& r, vmask<N> hit,
       RayPacket<N> shadow = packetFrom<N>(s.px + s.nx * kRayEpsilon, s.py + s.ny * kRayEpsilon,
                                           s.pz + s.nz * kRayEpsilon, lx, ly, lz);
       shadow.tMax = distance - kRayEpsilon;
-      FastScene::ShadowHints hints;
+      ShadowHints hints;
       if (settings_.shadowCache) hints.blocker = &lastBlocker_[li];
       if (settings_.shadowVolumes) hints.light = &light.position;
       lit = lit && !scene_.occluded(shadow, lit, counters_, hints);

@@ -1,0 +1,137 @@
+#include "frame_runner.h"
+
+#include <algorithm>
+#include <iostream>
+#include <stdexcept>
+
+#include "render/core/renderer.h"
+#include "timing.h"
+
+namespace paprsek::bench {
+namespace {
+
+struct Lane {
+  Renderer renderer;
+  FrameRequest request;
+  FrameBuffers buffers;
+  std::vector<double> ms;
+  FrameResult result;
+};
+
+std::string sizeText(Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
+
+FrameStats renderOnce(Lane& lane, ThreadPool& pool) {
+  FrameStats stats = lane.renderer.render(lane.request, lane.buffers, pool);
+  if (stats.cancelled) throw std::runtime_error("frame cancelled unexpectedly");
+  return stats;
+}
+
+}  // namespace
+
+RenderSettings baseSettings(const FrameCase& c) {
+  RenderSettings s;
+  s.width = c.size.width, s.height = c.size.height;
+  s.maxDepth = std::clamp(c.scene->maxDepth, 0, RenderSettings::kMaxDepth);
+  return s;
+}
+
+std::vector<FrameResult> measureVariants(Context& ctx, const FrameCase& c,
+                                         const std::vector<Variant>& variants) {
+  ThreadPool& pool = ctx.pool(c.threads);
+  std::vector<std::unique_ptr<Lane>> lanes;
+  for (const Variant& v : variants) {
+    FrameRequest request{c.camera, baseSettings(c), 0};
+    if (v.tweak) v.tweak(request.settings);
+    if (auto error = request.settings.validate())
+      throw std::runtime_error("variant '" + v.label + "': " + *error);
+    lanes.push_back(std::make_unique<Lane>(Lane{Renderer(c.scene), request, {}, {}, {}}));
+    lanes.back()->result.variant = v.label;
+  }
+  double round = 0;  // one frame of every variant
+  for (auto& lane : lanes) {
+    auto start = Clock::now();
+    lane->result.stats = renderOnce(*lane, pool);
+    lane->result.firstMs = msSince(start);
+    round += lane->result.firstMs;
+  }
+  int frames = std::clamp(int(ctx.options().caseBudgetSeconds * 1000 / std::max(round, 1e-3)), 1,
+                          ctx.options().frames);
+  for (int f = 0; f < frames; ++f)
+    for (auto& lane : lanes) {
+      auto start = Clock::now();
+      lane->result.stats = renderOnce(*lane, pool);
+      lane->ms.push_back(msSince(start));
+    }
+  std::vector<FrameResult> results;
+  for (auto& lane : lanes) {
+    lane->result.frames = frames;
+    lane->result.medianMs = median(lane->ms);
+    results.push_back(lane->result);
+  }
+  return results;
+}
+
+double mraysPerSecond(uint64_t rays, double ms) { return ms > 0 ? double(rays) / ms / 1000 : 0; }
+
+std::vector<std::string> caseColumns() {
+  return {"case",      "size", "thr",       "variant",     "frames",    "first ms",
+          "median ms", "fps",  "prim Mr/s", "shadow Mr/s", "refl Mr/s", "total Mr/s"};
+}
+
+std::vector<std::string> caseCells(const FrameCase& c, const FrameResult& r) {
+  const TraceCounters& n = r.stats.counters;
+  double ms = r.medianMs;
+  return {c.label,
+          sizeText(c.size),
+          std::to_string(c.threads),
+          r.variant,
+          std::to_string(r.frames),
+          fixed(r.firstMs, 1),
+          fixed(ms, 1),
+          fixed(1000 / ms, 2),
+          fixed(mraysPerSecond(n.primaryRays, ms), 2),
+          fixed(mraysPerSecond(n.shadowRays, ms), 2),
+          fixed(mraysPerSecond(n.reflectionRays + n.refractionRays, ms), 2),
+          fixed(mraysPerSecond(n.totalRays(), ms), 2)};
+}
+
+Json frameRecord(const FrameCase& c, const FrameResult& r) {
+  const TraceCounters& n = r.stats.counters;
+  Json record = {{"case", c.label},
+                 {"width", c.size.width},
+                 {"height", c.size.height},
+                 {"threads", c.threads},
+                 {"variant", r.variant},
+                 {"frames", r.frames},
+                 {"first_ms", r.firstMs},
+                 {"median_ms", r.medianMs},
+                 {"fps", 1000 / r.medianMs},
+                 {"rays",
+                  {{"primary", n.primaryRays},
+                   {"shadow", n.shadowRays},
+                   {"reflection", n.reflectionRays},
+                   {"refraction", n.refractionRays}}},
+                 {"intersection_tests", n.intersectionTests},
+                 {"precompute_ms", r.stats.precomputeMs},
+                 {"mrays_total", mraysPerSecond(n.totalRays(), r.medianMs)}};
+  record.update(c.extra);
+  return record;
+}
+
+std::vector<std::vector<FrameResult>> runCases(Context& ctx, const std::string& section,
+                                               Table& table, const std::vector<FrameCase>& cases,
+                                               const std::vector<Variant>& variants) {
+  std::vector<std::vector<FrameResult>> all;
+  for (const FrameCase& c : cases) {
+    std::cout << section << ": " << c.label << " " << sizeText(c.size) << ", " << c.threads
+              << " thread(s)..." << std::endl;
+    all.push_back(measureVariants(ctx, c, variants));
+    for (const FrameResult& r : all.back()) {
+      table.addRow(caseCells(c, r));
+      ctx.report().add(section, frameRecord(c, r));
+    }
+  }
+  return all;
+}
+
+}  // namespace paprsek::bench

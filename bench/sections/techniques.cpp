@@ -1,0 +1,51 @@
+// Section "techniques": each technique of thesis 3.1 on and off, one at a
+// time, on each thesis scene (1: spheres, 2: mirrors, 3: textured), every
+// pixel traced, at the largest thread count.
+
+#include <iostream>
+
+#include "frame_runner.h"
+#include "scene_gen.h"
+#include "sections/sections.h"
+
+namespace paprsek::bench {
+namespace {
+
+constexpr const char* kSection = "techniques";
+const char* const kThesisScenes[] = {"spheres", "mirrors", "textured"};
+
+// ---------------------------------------------------------------------------
+// SETTINGS PLUG-IN (techniques): one variant per technique switched off or
+// changed, the rest left at their defaults. The switches RenderSettings has
+// now are below; when it gains the others, add them here, e.g.
+//   {"no shadow volumes",       [](RenderSettings& s) { /* s.<shadow volumes> = false; */ }},
+//   {"no screen-space bounds",  ...}, {"no per-frame precompute", ...},
+// ---------------------------------------------------------------------------
+std::vector<Variant> techniqueVariants() {
+  return {
+      {"all on (default)", nullptr},
+      {"no shadow cache", [](RenderSettings& s) { s.shadowCache = false; }},
+      {"KD-tree", [](RenderSettings& s) { s.accel = AccelKind::KdTree; }},
+      {"packets x8", [](RenderSettings& s) { s.packetWidth = 8; }},
+      {"packets x4", [](RenderSettings& s) { s.packetWidth = 4; }},
+      {"single rays", [](RenderSettings& s) { s.packetWidth = 1; }},
+      {"reference tracer", [](RenderSettings& s) { s.tracer = TracerKind::Reference; }},
+  };
+}
+
+}  // namespace
+
+void runTechniquesSection(Context& ctx) {
+  const BenchOptions& o = ctx.options();
+  Size size = o.full ? Size{1280, 720} : Size{640, 480};
+  std::vector<FrameCase> cases;
+  for (const char* name : kThesisScenes) {
+    auto scene = loadNamedScene(o.scenesDir, name);
+    cases.push_back({name, scene, sceneCamera(*scene), size, ctx.maxThreads()});
+  }
+  Table table("techniques: each off in turn (median frame)", caseColumns());
+  runCases(ctx, kSection, table, cases, techniqueVariants());
+  table.print(std::cout);
+}
+
+}  // namespace paprsek::bench
