@@ -10,3 +10,6 @@ find_package(libjpeg-turbo REQUIRED)
 if(PAPRSEK_TESTS)
   find_package(GTest REQUIRED)
 endif()
+# Render server, protocol and probe.
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+find_package(spdlog REQUIRED)

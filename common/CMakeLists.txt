@@ -1,1 +1,18 @@
-# The wire protocol shared by the server and the client lands here.
+# The wire protocol shared by the server and the client: header, message
+# types and caps, bounds-checked codec, settings and camera wire forms, and
+# the token authentication helper. Free of Asio and of the renderer.
+add_library(paprsek_common STATIC
+  auth/hmac.cpp
+  protocol/camera.cpp
+  protocol/client_codec.cpp
+  protocol/error.cpp
+  protocol/header.cpp
+  protocol/message_type.cpp
+  protocol/server_codec.cpp
+  protocol/settings.cpp
+  protocol/stats.cpp
+  protocol/value.cpp
+  protocol/wire_reader.cpp
+  protocol/wire_writer.cpp)
+target_include_directories(paprsek_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(paprsek_common PUBLIC paprsek_options PRIVATE OpenSSL::Crypto)

@@ -46,3 +46,55 @@ target_link_libraries(paprsek-texgen PRIVATE paprsek_texture CLI11::CLI11)
 set_source_files_properties(render/texture/procedural.cpp apps/texgen_main.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
+# --- server and probe (begin)
+# JPEG encoding of frames (TurboJPEG, one handle per thread).
+add_library(paprsek_stream STATIC stream/jpeg_encoder.cpp)
+target_include_directories(paprsek_stream PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(paprsek_stream PUBLIC paprsek_texture PRIVATE libjpeg-turbo::turbojpeg)
+
+# Boost.Asio settings for every target that includes net/asio.h.
+add_library(paprsek_asio INTERFACE)
+target_link_libraries(paprsek_asio INTERFACE Boost::headers Threads::Threads)
+target_compile_definitions(paprsek_asio INTERFACE BOOST_ASIO_SEPARATE_COMPILATION
+  BOOST_ASIO_NO_DEPRECATED
+  $<$<CXX_COMPILER_ID:Clang>:BOOST_ASIO_HAS_CO_AWAIT=1 BOOST_ASIO_HAS_STD_COROUTINE=1>)
+
+# Sessions, scheduler, encoder stage, acceptor: the server minus its main.
+add_library(paprsek_net STATIC
+  net/asio_impl.cpp
+  net/encoder_stage.cpp
+  net/scene_catalog.cpp
+  net/scheduler.cpp
+  net/server.cpp
+  net/session.cpp
+  net/session_handlers.cpp
+  net/stream_state.cpp
+  net/wire_convert.cpp)
+target_include_directories(paprsek_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(paprsek_net PUBLIC paprsek_render paprsek_stream paprsek_common
+  paprsek_asio spdlog::spdlog)
+
+# g++ 12 reports -Wnull-dereference inside Asio's own scheduler code once
+# it is inlined here; Asio's code is not ours to change.
+set_source_files_properties(net/asio_impl.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+
+add_executable(paprsek-server apps/server_main.cpp)
+target_link_libraries(paprsek-server PRIVATE paprsek_net CLI11::CLI11)
+target_compile_definitions(paprsek-server PRIVATE PAPRSEK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+# The probe's connection library (blocking sockets, no Asio), shared by
+# paprsek-probe and the integration tests.
+add_library(paprsek_probe STATIC
+  probe/camera_script.cpp
+  probe/client.cpp
+  probe/connection.cpp
+  probe/jpeg_decode.cpp
+  probe/report.cpp
+  probe/run.cpp)
+target_include_directories(paprsek_probe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(paprsek_probe PUBLIC paprsek_common paprsek_texture
+  nlohmann_json::nlohmann_json PRIVATE libjpeg-turbo::turbojpeg)
+
+add_executable(paprsek-probe apps/probe_main.cpp)
+target_link_libraries(paprsek-probe PRIVATE paprsek_probe CLI11::CLI11)
+# --- server and probe (end)

@@ -1,0 +1,43 @@
+#pragma once
+// Messages to bytes (header included) and payloads back to messages.
+// Decoding is bounds-checked and validates every field; failures throw
+// ProtocolError naming the message type and what was wrong.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "protocol/header.h"
+#include "protocol/messages.h"
+
+namespace paprsek::proto {
+
+std::vector<uint8_t> encode(const Hello& m);
+std::vector<uint8_t> encode(const AuthResponse& m);
+std::vector<uint8_t> encode(const SetCamera& m);
+std::vector<uint8_t> encode(const SetSettings& m);
+std::vector<uint8_t> encode(const SelectScene& m);
+std::vector<uint8_t> encode(const FrameAck& m);
+std::vector<uint8_t> encode(const Ping& m);
+std::vector<uint8_t> encode(const Bye& m);
+std::vector<uint8_t> encode(const ClientMessage& m);
+
+std::vector<uint8_t> encode(const Welcome& m);
+std::vector<uint8_t> encode(const AuthChallenge& m);
+std::vector<uint8_t> encode(const Frame& m);
+/// A Frame without copying the JPEG into a Frame value first.
+std::vector<uint8_t> encodeFrame(const FrameInfo& info, std::span<const uint8_t> jpeg);
+std::vector<uint8_t> encode(const Stats& m);
+std::vector<uint8_t> encode(const Pong& m);
+std::vector<uint8_t> encode(const Error& m);
+std::vector<uint8_t> encode(const ServerMessage& m);
+
+/// Decodes a payload whose header passed checkHeader(..., ClientToServer).
+ClientMessage decodeClientMessage(MessageType type, std::span<const uint8_t> payload);
+/// Decodes a payload whose header passed checkHeader(..., ServerToClient).
+ServerMessage decodeServerMessage(MessageType type, std::span<const uint8_t> payload);
+
+MessageType typeOf(const ClientMessage& m);
+MessageType typeOf(const ServerMessage& m);
+
+}  // namespace paprsek::proto

@@ -1,0 +1,80 @@
+#pragma once
+// One client connection on its own strand: the handshake, then messages
+// in, frames out. Reads run as a coroutine; writes go through a bounded
+// queue. Any bad input ends the session with an Error message, then a
+// close; nothing a client sends can throw out of here.
+
+#include <array>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "net/asio.h"
+#include "net/server_context.h"
+#include "net/stream_state.h"
+#include "protocol/codec.h"
+
+namespace paprsek::net {
+
+class Session final : public StreamClient, public std::enable_shared_from_this<Session> {
+ public:
+  /// `socket` must run on its own strand. A session made with `full` only
+  /// tells the client the server is full.
+  Session(tcp::socket socket, ServerContext& context, bool full);
+
+  void start();
+  /// Server stopping: no more frames; Error(ShuttingDown), then close.
+  /// Callable from any thread.
+  void shutdown();
+
+  // StreamClient: called on the scheduler's and encoder's threads.
+  std::optional<RenderJob> takeJob(Clock::time_point now, Clock::time_point& wakeAt) override;
+  bool rendered(RenderJob& job) override;
+  void encoded(RenderJob& job, std::span<const uint8_t> jpeg, double encodeMs) override;
+  void failed(RenderJob& job, bool duringRender, proto::ErrorCode code,
+              const std::string& what) override;
+
+ private:
+  struct Closing {};  // thrown by readMessage once the session is closing
+
+  asio::awaitable<void> run();
+  asio::awaitable<void> handshake();
+  asio::awaitable<proto::ClientMessage> readMessage();
+  asio::awaitable<void> drain();
+  void armHandshakeDeadline();
+
+  // session_handlers.cpp: one per message after the handshake.
+  void handle(const proto::ClientMessage& message);
+  void onCamera(const proto::SetCamera& m);
+  void onSettings(const proto::SetSettings& m);
+  void onScene(const proto::SelectScene& m);
+  void onAck(const proto::FrameAck& m);
+
+  // The write side and the close sequence (all on the strand).
+  void send(std::vector<uint8_t> message);
+  void writeNext();
+  void fail(proto::ErrorCode code, uint16_t type, const std::string& text);
+  void beginClose();
+  void finishWrites();
+  void closeNow();
+
+  tcp::socket socket_;
+  asio::any_io_executor strand_;
+  ServerContext& context_;
+  StreamState stream_;
+  asio::steady_timer deadline_;  // handshake
+  asio::steady_timer linger_;    // after our last write, before the close
+  std::array<uint8_t, proto::kHeaderSize> header_{};
+  std::vector<uint8_t> payload_;  // at most the largest client message cap
+  std::deque<std::vector<uint8_t>> writes_;
+  bool full_;
+  bool welcomed_ = false;
+  bool writing_ = false;
+  bool closing_ = false;
+  bool peerDone_ = false;
+  bool closed_ = false;
+  std::string peer_;
+};
+
+}  // namespace paprsek::net

@@ -1,0 +1,203 @@
+#include "net/stream_state.h"
+
+#include <algorithm>
+
+#include "net/refinement.h"
+#include "net/wire_convert.h"
+#include "protocol/codec.h"
+#include "protocol/stats.h"
+
+namespace paprsek::net {
+
+using proto::FrameKind;
+
+StreamState::StreamState(const SceneCatalog& catalog, const std::atomic<int>& clients, size_t scene,
+                         Clock::time_point now)
+    : catalog_(catalog), clients_(clients), scene_(scene), clock_(now), lastChange_(now) {}
+
+proto::SessionSettings StreamState::settings() const {
+  std::lock_guard lock(mutex_);
+  return settings_;
+}
+
+size_t StreamState::sceneIndex() const {
+  std::lock_guard lock(mutex_);
+  return scene_;
+}
+
+void StreamState::changed(Clock::time_point now, bool config) {
+  ++changeVersion_;
+  if (config) ++configVersion_;
+  lastChange_ = now;
+  draftTaken_ = false;
+  refinedTo_ = FrameKind::Draft;
+  if (rendering_ && (config || renderingKind_ != FrameKind::Draft)) cancel_.cancel();
+}
+
+void StreamState::setCamera(const proto::SetCamera& m, const Camera& camera,
+                            Clock::time_point now) {
+  std::lock_guard lock(mutex_);
+  camera_ = camera;
+  cameraSequence_ = m.sequence;
+  clientTimeUs_ = m.clientTimeUs;
+  changed(now, false);
+}
+
+void StreamState::setSettings(uint32_t sequence, const proto::SessionSettings& s,
+                              std::optional<double> animationTime, Clock::time_point now) {
+  std::lock_guard lock(mutex_);
+  clock_.pause(s.animationPaused, now);
+  if (animationTime) clock_.set(*animationTime, now);
+  settings_ = s;
+  settingsSequence_ = sequence;
+  changed(now, true);
+}
+
+void StreamState::selectScene(size_t index, Clock::time_point now) {
+  std::lock_guard lock(mutex_);
+  scene_ = index;
+  changed(now, true);
+}
+
+bool StreamState::ack(uint32_t frameNumber) {
+  std::lock_guard lock(mutex_);
+  auto it = std::find(unacked_.begin(), unacked_.end(), frameNumber);
+  if (it == unacked_.end()) return false;
+  unacked_.erase(it);
+  ++credits_;
+  return true;
+}
+
+void StreamState::close() {
+  std::lock_guard lock(mutex_);
+  closed_ = true;
+  cancel_.cancel();
+}
+
+bool StreamState::animating() const {
+  return !clock_.paused() && catalog_.at(scene_).scene->animated();
+}
+
+std::optional<FrameKind> StreamState::dueKind(Clock::time_point now,
+                                              Clock::time_point& wakeAt) const {
+  if (!draftTaken_ || animating()) return FrameKind::Draft;
+  if (!settings_.refinement || refinedTo_ == FrameKind::AntiAliased) return std::nullopt;
+  auto due = lastChange_ + std::chrono::milliseconds(settings_.refineDelayMs);
+  if (now < due) {
+    wakeAt = std::min(wakeAt, due);
+    return std::nullopt;
+  }
+  return nextRefinement(refinedTo_);
+}
+
+std::optional<RenderJob> StreamState::takeJob(Clock::time_point now, Clock::time_point& wakeAt) {
+  std::lock_guard lock(mutex_);
+  if (closed_ || !camera_ || rendering_ || credits_ == 0) return std::nullopt;
+  auto free = std::find(busy_.begin(), busy_.end(), false);
+  if (free == busy_.end()) return std::nullopt;
+  std::optional<FrameKind> kind = dueKind(now, wakeAt);
+  if (!kind) return std::nullopt;
+  return makeJob(*kind, int(free - busy_.begin()), now);
+}
+
+RenderJob StreamState::makeJob(FrameKind kind, int buffer, Clock::time_point now) {
+  const CatalogScene& entry = catalog_.at(scene_);
+  if (!renderer_ || rendererScene_ != scene_) {
+    renderer_ = std::make_unique<Renderer>(entry.scene);
+    rendererScene_ = scene_;
+  }
+  RenderSettings rs = refinedSettings(toRenderSettings(settings_, *entry.scene), kind);
+  double time = clock_.at(now);
+  RenderJob job(FrameRequest{*camera_, rs, time});
+  job.info = {nextFrame_++,
+              cameraSequence_,
+              settingsSequence_,
+              clientTimeUs_,
+              kind,
+              uint16_t(scene_),
+              uint16_t(rs.width),
+              uint16_t(rs.height),
+              time,
+              0,
+              0};
+  job.jpegQuality = refinedJpegQuality(settings_.jpegQuality, kind);
+  job.changeVersion = changeVersion_;
+  job.configVersion = configVersion_;
+  job.renderer = renderer_.get();
+  job.buffers = &buffers_[size_t(buffer)];
+  job.bufferIndex = buffer;
+  job.cancel = &cancel_;
+
+  cancel_.reset();
+  rendering_ = true;
+  renderingKind_ = kind;
+  busy_[size_t(buffer)] = true;
+  --credits_;
+  if (kind == FrameKind::Draft)
+    draftTaken_ = true;
+  else
+    refinedTo_ = kind;
+  return job;
+}
+
+bool StreamState::rendered(RenderJob& job) {
+  std::lock_guard lock(mutex_);
+  rendering_ = false;
+  bool stale = closed_ || job.stats.cancelled || job.configVersion != configVersion_ ||
+               (job.info.kind != FrameKind::Draft && job.changeVersion != changeVersion_);
+  if (stale) {
+    busy_[size_t(job.bufferIndex)] = false;
+    ++credits_;
+    ++dropped_;
+    return false;
+  }
+  job.info.renderMs = float(job.stats.totalMs);
+  return true;
+}
+
+std::optional<std::array<std::vector<uint8_t>, 2>> StreamState::finishFrame(
+    RenderJob& job, std::span<const uint8_t> jpeg, double encodeMs) {
+  job.info.encodeMs = float(encodeMs);
+  std::vector<uint8_t> stats;
+  {
+    std::lock_guard lock(mutex_);
+    busy_[size_t(job.bufferIndex)] = false;
+    if (closed_) return std::nullopt;
+    unacked_.push_back(job.info.number);
+    stats = statsMessage(job, encodeMs);
+  }
+  return std::array{proto::encodeFrame(job.info, jpeg), std::move(stats)};
+}
+
+void StreamState::abandon(const RenderJob& job, bool duringRender) {
+  std::lock_guard lock(mutex_);
+  if (duringRender) rendering_ = false;
+  busy_[size_t(job.bufferIndex)] = false;
+  ++credits_;
+  ++dropped_;
+}
+
+std::vector<uint8_t> StreamState::statsMessage(const RenderJob& job, double encodeMs) const {
+  using proto::StatKey;
+  const FrameStats& s = job.stats;
+  const RenderSettings& rs = job.request.settings;
+  auto entry = [](StatKey key, proto::Value v) { return proto::StatEntry{uint16_t(key), v}; };
+  auto count = [](uint64_t v) { return proto::Value(int64_t(v)); };
+  proto::Stats m{
+      job.info.number,
+      {entry(StatKey::PrimaryRays, count(s.counters.primaryRays)),
+       entry(StatKey::ShadowRays, count(s.counters.shadowRays)),
+       entry(StatKey::ReflectionRays, count(s.counters.reflectionRays)),
+       entry(StatKey::RefractionRays, count(s.counters.refractionRays)),
+       entry(StatKey::IntersectionTests, count(s.counters.intersectionTests)),
+       entry(StatKey::PrecomputeMs, s.precomputeMs), entry(StatKey::TraceMs, s.traceMs),
+       entry(StatKey::RenderMs, s.totalMs), entry(StatKey::EncodeMs, encodeMs),
+       entry(StatKey::SamplesPerAxis, int64_t(rs.samplesPerAxis)),
+       entry(StatKey::MaxDepth, int64_t(rs.maxDepth)), entry(StatKey::Shadows, rs.shadows),
+       entry(StatKey::JpegQuality, int64_t(job.jpegQuality)),
+       entry(StatKey::FramesDropped, count(dropped_)),
+       entry(StatKey::Clients, int64_t(clients_.load()))}};
+  return proto::encode(m);
+}
+
+}  // namespace paprsek::net

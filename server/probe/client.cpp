@@ -1,0 +1,132 @@
+#include "probe/client.h"
+
+#include "auth/hmac.h"
+
+namespace paprsek::probe {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Millis left(Clock::time_point deadline) {
+  auto ms = std::chrono::duration_cast<Millis>(deadline - Clock::now());
+  return ms.count() < 0 ? Millis(0) : ms;
+}
+
+[[noreturn]] void unexpected(const proto::ServerMessage& m, const char* waitingFor) {
+  if (auto* e = std::get_if<proto::Error>(&m)) throw ServerError(*e);
+  throw ConnectionError(std::string("expected ") + waitingFor + ", got " +
+                        proto::messageTypeName(proto::typeOf(m)));
+}
+
+}  // namespace
+
+std::optional<proto::Value> ReceivedFrame::stat(proto::StatKey key) const {
+  if (!stats) return std::nullopt;
+  for (const proto::StatEntry& e : stats->entries)
+    if (e.key == uint16_t(key)) return e.value;
+  return std::nullopt;
+}
+
+ProbeClient::ProbeClient(const ClientOptions& options, uint16_t version)
+    : connection_(options.host, options.port, options.timeout), autoAck_(options.autoAck) {
+  handshake(options, version);
+}
+
+proto::ServerMessage ProbeClient::expectMessage(Millis timeout, const char* waitingFor) {
+  auto m = connection_.receive(timeout);
+  if (!m)
+    throw ConnectionError(std::string("no ") + waitingFor + " within " +
+                          std::to_string(timeout.count()) + " ms");
+  return std::move(*m);
+}
+
+void ProbeClient::handshake(const ClientOptions& options, uint16_t version) {
+  auto deadline = Clock::now() + options.timeout;
+  connection_.send(proto::encode(proto::Hello{version, proto::kCapJpeg, options.name}));
+  proto::ServerMessage reply = expectMessage(left(deadline), "Welcome");
+  if (auto* challenge = std::get_if<proto::AuthChallenge>(&reply)) {
+    if (!options.token) throw TokenRequired();
+    connection_.send(
+        proto::encode(proto::AuthResponse{auth::authProof(*options.token, challenge->nonce)}));
+    reply = expectMessage(left(deadline), "Welcome");
+  }
+  auto* welcome = std::get_if<proto::Welcome>(&reply);
+  if (!welcome) unexpected(reply, "Welcome");
+  welcome_ = std::move(*welcome);
+}
+
+uint64_t ProbeClient::nowUs() const {
+  return uint64_t(
+      std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - epoch_).count());
+}
+
+uint32_t ProbeClient::sendCamera(const proto::WireCamera& camera) {
+  connection_.send(proto::encode(proto::SetCamera{++cameraSequence_, nowUs(), camera}));
+  return cameraSequence_;
+}
+
+uint32_t ProbeClient::sendSettings(std::vector<proto::SettingEntry> entries) {
+  connection_.send(proto::encode(proto::SetSettings{++settingsSequence_, std::move(entries)}));
+  return settingsSequence_;
+}
+
+void ProbeClient::selectScene(uint16_t index) {
+  connection_.send(proto::encode(proto::SelectScene{index}));
+}
+
+void ProbeClient::ping(uint64_t token) { connection_.send(proto::encode(proto::Ping{token})); }
+
+void ProbeClient::ack(uint32_t frameNumber) {
+  connection_.send(proto::encode(proto::FrameAck{frameNumber}));
+}
+
+void ProbeClient::bye() { connection_.send(proto::encode(proto::Bye{})); }
+
+std::optional<ReceivedFrame> ProbeClient::nextFrame(Millis timeout) {
+  auto deadline = Clock::now() + timeout;
+  for (;;) {
+    auto m = connection_.receive(left(deadline));
+    if (!m) return std::nullopt;
+    auto* frame = std::get_if<proto::Frame>(&*m);
+    if (!frame) {
+      if (auto* e = std::get_if<proto::Error>(&*m)) throw ServerError(*e);
+      continue;  // a stray Stats or Pong
+    }
+    ReceivedFrame r;
+    r.receivedUs = nowUs();
+    r.info = frame->info;
+    r.wireBytes = proto::kHeaderSize + proto::kFrameInfoSize + frame->jpeg.size();
+    r.jpeg = std::move(frame->jpeg);
+    if (lastTimedCamera_ != r.info.cameraSequence) {
+      lastTimedCamera_ = r.info.cameraSequence;
+      r.latencyMs = double(r.receivedUs - r.info.clientTimeUs) / 1000.0;
+    }
+    if (autoAck_) ack(r.info.number);
+    awaitStats(r, left(deadline) + Millis(1000));
+    return r;
+  }
+}
+
+void ProbeClient::awaitStats(ReceivedFrame& frame, Millis timeout) {
+  // The server sends a frame's Stats right after it.
+  auto m = connection_.receive(timeout);
+  if (!m) return;
+  if (auto* stats = std::get_if<proto::Stats>(&*m);
+      stats && stats->frameNumber == frame.info.number)
+    frame.stats = std::move(*stats);
+  else if (auto* e = std::get_if<proto::Error>(&*m))
+    throw ServerError(*e);
+}
+
+std::optional<proto::Pong> ProbeClient::nextPong(Millis timeout) {
+  auto deadline = Clock::now() + timeout;
+  for (;;) {
+    auto m = connection_.receive(left(deadline));
+    if (!m) return std::nullopt;
+    if (auto* pong = std::get_if<proto::Pong>(&*m)) return *pong;
+    if (auto* e = std::get_if<proto::Error>(&*m)) throw ServerError(*e);
+    if (auto* f = std::get_if<proto::Frame>(&*m); f && autoAck_) ack(f->info.number);
+  }
+}
+
+}  // namespace paprsek::probe

@@ -1,0 +1,94 @@
+#pragma once
+// The probe's side of the protocol over a Connection: handshake (with the
+// token challenge), camera/settings/scene messages with sequence numbers,
+// frames with their statistics, acknowledged as they arrive.
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "probe/connection.h"
+#include "protocol/stats.h"
+
+namespace paprsek::probe {
+
+/// The server sent an Error message.
+class ServerError : public std::runtime_error {
+ public:
+  explicit ServerError(proto::Error e) : std::runtime_error(e.text), error(std::move(e)) {}
+  proto::Error error;
+};
+
+/// The server asks for a token and none was given.
+class TokenRequired : public std::runtime_error {
+ public:
+  TokenRequired() : std::runtime_error("the server requires a token (--token)") {}
+};
+
+struct ReceivedFrame {
+  proto::FrameInfo info;
+  std::vector<uint8_t> jpeg;
+  std::optional<proto::Stats> stats;
+  uint64_t wireBytes = 0;   // Frame message, header included
+  uint64_t receivedUs = 0;  // on the client's clock
+  /// Camera message to frame received, for the first frame of each camera;
+  /// nothing for later frames of the same camera (refinements, animation).
+  std::optional<double> latencyMs;
+
+  /// A statistic by key, if the server sent it.
+  std::optional<proto::Value> stat(proto::StatKey key) const;
+};
+
+struct ClientOptions {
+  std::string host = "127.0.0.1";
+  uint16_t port = 0;
+  std::optional<std::string> token;
+  std::string name = "paprsek-probe";
+  Millis timeout{5000};  // connect and handshake
+  bool autoAck = true;   // ack each frame as soon as it is received
+};
+
+class ProbeClient {
+ public:
+  /// Connects and completes the handshake; throws ConnectionError,
+  /// ServerError (e.g. version mismatch, wrong token) or TokenRequired.
+  explicit ProbeClient(const ClientOptions& options, uint16_t version = proto::kProtocolVersion);
+
+  const proto::Welcome& welcome() const { return welcome_; }
+  Connection& connection() { return connection_; }
+
+  /// Each returns the sequence number the server will echo.
+  uint32_t sendCamera(const proto::WireCamera& camera);
+  uint32_t sendSettings(std::vector<proto::SettingEntry> entries);
+  void selectScene(uint16_t index);
+  void ping(uint64_t token);
+  void ack(uint32_t frameNumber);
+  void bye();
+
+  /// The next frame and its Stats; nothing when no frame came in time.
+  /// Throws ServerError when the server sends an Error instead.
+  std::optional<ReceivedFrame> nextFrame(Millis timeout);
+  /// The next Pong (frames arriving meanwhile are acked and dropped).
+  std::optional<proto::Pong> nextPong(Millis timeout);
+
+  /// Microseconds on the probe's steady clock (the clientTimeUs it sends).
+  uint64_t nowUs() const;
+
+ private:
+  void handshake(const ClientOptions& options, uint16_t version);
+  proto::ServerMessage expectMessage(Millis timeout, const char* waitingFor);
+  void awaitStats(ReceivedFrame& frame, Millis timeout);
+
+  Connection connection_;
+  proto::Welcome welcome_;
+  bool autoAck_;
+  uint32_t cameraSequence_ = 0;
+  uint32_t settingsSequence_ = 0;
+  std::optional<uint32_t> lastTimedCamera_;
+  std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace paprsek::probe

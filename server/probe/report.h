@@ -1,0 +1,48 @@
+#pragma once
+// What the probe measured: fps, camera-to-frame latency percentiles, bytes
+// per frame, the server's render and encode times, per frame and summed
+// up, as text or JSON.
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "probe/client.h"
+
+namespace paprsek::probe {
+
+struct FrameRecord {
+  size_t index = 0;  // order of arrival
+  proto::FrameInfo info;
+  uint64_t wireBytes = 0;
+  uint64_t receivedUs = 0;
+  std::optional<double> latencyMs;
+  std::vector<proto::StatEntry> stats;
+};
+
+class Report {
+ public:
+  void add(const ReceivedFrame& frame);
+  void setWelcome(const proto::Welcome& w) { welcome_ = w; }
+  void setError(nlohmann::json error) { error_ = std::move(error); }
+  void setElapsed(double seconds) { elapsed_ = seconds; }
+
+  size_t frames() const { return frames_.size(); }
+  nlohmann::json toJson(bool withFrames) const;
+  std::string toText() const;
+
+ private:
+  nlohmann::json summary() const;
+
+  std::vector<FrameRecord> frames_;
+  std::optional<proto::Welcome> welcome_;
+  nlohmann::json error_;
+  double elapsed_ = 0;
+};
+
+/// Nearest-rank percentile (p in [0, 100]) of unsorted values; 0 if none.
+double percentile(std::vector<double> values, double p);
+
+}  // namespace paprsek::probe

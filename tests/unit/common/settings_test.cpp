@@ -1,0 +1,151 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "protocol/codec.h"
+
+namespace paprsek::proto {
+namespace {
+
+std::span<const uint8_t> payloadOf(const std::vector<uint8_t>& m) {
+  return std::span<const uint8_t>(m).subspan(kHeaderSize);
+}
+
+/// The error text for a SetSettings payload, or "" when it decodes.
+std::string settingsError(std::span<const uint8_t> payload, ErrorCode* code = nullptr) {
+  try {
+    decodeClientMessage(MessageType::SetSettings, payload);
+  } catch (const ProtocolError& e) {
+    if (code) *code = e.code();
+    return e.what();
+  }
+  return "";
+}
+
+std::string entriesError(std::vector<SettingEntry> entries, ErrorCode* code = nullptr) {
+  return settingsError(payloadOf(encode(SetSettings{1, std::move(entries)})), code);
+}
+
+/// A payload with one raw entry: key, value type tag, then value bytes.
+std::vector<uint8_t> rawEntry(uint16_t key, uint8_t tag, std::vector<uint8_t> value) {
+  std::vector<uint8_t> p;
+  WireWriter w(p);
+  w.u32(1);
+  w.u16(1);
+  w.u16(key);
+  w.u8(tag);
+  w.bytes(value);
+  return p;
+}
+
+TEST(Settings, EveryKeyHasAUniqueNameAndValue) {
+  auto table = settingTable();
+  for (size_t i = 0; i < table.size(); ++i) {
+    EXPECT_EQ(findSetting(uint16_t(table[i].key)), &table[i]);
+    EXPECT_EQ(findSetting(table[i].name), &table[i]);
+    for (size_t j = i + 1; j < table.size(); ++j) EXPECT_NE(table[i].key, table[j].key);
+  }
+}
+
+TEST(Settings, UnknownKeyIsRefusedNamingIt) {
+  ErrorCode code{};
+  EXPECT_EQ(settingsError(rawEntry(0x0042, 2, std::vector<uint8_t>(8, 0)), &code),
+            "SetSettings: unknown setting key 0x42");
+  EXPECT_EQ(code, ErrorCode::InvalidValue);
+}
+
+TEST(Settings, WrongTypeIsRefused) {
+  EXPECT_EQ(entriesError({{SettingKey::Width, true}}),
+            "SetSettings: width: expected a int, got a bool");
+  EXPECT_EQ(entriesError({{SettingKey::Shadows, int64_t(1)}}),
+            "SetSettings: shadows: expected a bool, got a int");
+}
+
+TEST(Settings, UnknownValueTypeIsRefused) {
+  EXPECT_NE(
+      settingsError(rawEntry(uint16_t(SettingKey::Width), 9, {})).find("unknown value type 9"),
+      std::string::npos);
+}
+
+TEST(Settings, SizeZeroAndOverTheCapAreRefused) {
+  EXPECT_EQ(entriesError({{SettingKey::Width, int64_t(0)}}),
+            "SetSettings: width: expected 1..4096, got 0");
+  EXPECT_EQ(entriesError({{SettingKey::Height, int64_t(4097)}}),
+            "SetSettings: height: expected 1..4096, got 4097");
+  EXPECT_EQ(entriesError({{SettingKey::Width, int64_t(-1)}}),
+            "SetSettings: width: expected 1..4096, got -1");
+  EXPECT_EQ(entriesError({{SettingKey::Width, int64_t(4096)}}), "");
+}
+
+TEST(Settings, BadEnumIsRefused) {
+  EXPECT_EQ(entriesError({{SettingKey::StreamMode, int64_t(7)}}),
+            "SetSettings: stream_mode: expected 0..1, got 7");
+}
+
+TEST(Settings, OtherRanges) {
+  EXPECT_NE(entriesError({{SettingKey::MaxDepth, int64_t(17)}}), "");
+  EXPECT_EQ(entriesError({{SettingKey::MaxDepth, int64_t(-1)}}), "");  // the scene's
+  EXPECT_NE(entriesError({{SettingKey::SamplesPerAxis, int64_t(0)}}), "");
+  EXPECT_NE(entriesError({{SettingKey::JpegQuality, int64_t(101)}}), "");
+  EXPECT_NE(entriesError({{SettingKey::RefineDelayMs, int64_t(-1)}}), "");
+  EXPECT_NE(entriesError({{SettingKey::AnimationTime, 2e9}}), "");
+}
+
+TEST(Settings, NonFiniteFloatIsRefused) {
+  std::vector<uint8_t> nan(8);
+  uint64_t bits = std::bit_cast<uint64_t>(std::nan(""));
+  for (int i = 0; i < 8; ++i) nan[size_t(i)] = uint8_t(bits >> (8 * i));
+  EXPECT_EQ(settingsError(rawEntry(uint16_t(SettingKey::AnimationTime), 3, nan)),
+            "SetSettings: animation_time: not a finite number");
+}
+
+TEST(Settings, BoolOtherThanZeroOrOneIsRefused) {
+  EXPECT_NE(settingsError(rawEntry(uint16_t(SettingKey::Shadows), 1, {2})), "");
+}
+
+TEST(Settings, RepeatedKeyIsRefused) {
+  EXPECT_EQ(entriesError({{SettingKey::Width, int64_t(10)}, {SettingKey::Width, int64_t(20)}}),
+            "SetSettings: width given more than once");
+}
+
+TEST(Settings, TooManyEntriesAreRefusedBeforeReadingThem) {
+  std::vector<uint8_t> p;
+  WireWriter w(p);
+  w.u32(1);
+  w.u16(uint16_t(kMaxSettingsPerMessage + 1));
+  ErrorCode code{};
+  EXPECT_NE(settingsError(p, &code), "");
+  EXPECT_EQ(code, ErrorCode::Malformed);
+}
+
+TEST(Settings, EmptyListIsValid) { EXPECT_EQ(entriesError({}), ""); }
+
+TEST(Settings, ApplyChangesOnlyTheGivenKeys) {
+  SessionSettings s;
+  applySetting(s, {SettingKey::Width, int64_t(320)});
+  applySetting(s, {SettingKey::Shadows, false});
+  applySetting(s, {SettingKey::MaxDepth, int64_t(2)});
+  applySetting(s, {SettingKey::StreamMode, int64_t(0)});
+  EXPECT_EQ(s.width, 320);
+  EXPECT_FALSE(s.shadows);
+  EXPECT_EQ(s.maxDepth, 2);
+  EXPECT_EQ(s.height, SessionSettings{}.height);
+  applySetting(s, {SettingKey::MaxDepth, int64_t(-1)});
+  EXPECT_FALSE(s.maxDepth);
+}
+
+TEST(Settings, ParseText) {
+  EXPECT_EQ(parseSettingText("width=320"), (SettingEntry{SettingKey::Width, int64_t(320)}));
+  EXPECT_EQ(parseSettingText("shadows=off"), (SettingEntry{SettingKey::Shadows, false}));
+  EXPECT_EQ(parseSettingText("stream_mode=jpeg"),
+            (SettingEntry{SettingKey::StreamMode, int64_t(0)}));
+  EXPECT_EQ(parseSettingText("animation_time=2.5"), (SettingEntry{SettingKey::AnimationTime, 2.5}));
+  EXPECT_THROW(parseSettingText("width"), std::invalid_argument);
+  EXPECT_THROW(parseSettingText("colour=red"), std::invalid_argument);
+  EXPECT_THROW(parseSettingText("width=wide"), std::invalid_argument);
+  EXPECT_THROW(parseSettingText("width=0"), std::invalid_argument);
+  EXPECT_THROW(parseSettingText("shadows=maybe"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace paprsek::proto
