@@ -8,19 +8,12 @@
 
 #include "render/geometry/transformed.h"
 
+#include "geometry_expect.h"
+
 namespace paprsek {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr float kEps = 1e-5f;
-
-#define EXPECT_VEC3_NEAR(a, b, eps)      \
-  do {                                   \
-    const Vec3 a_ = (a), b_ = (b);       \
-    EXPECT_NEAR(a_.x, b_.x, eps) << "x"; \
-    EXPECT_NEAR(a_.y, b_.y, eps) << "y"; \
-    EXPECT_NEAR(a_.z, b_.z, eps) << "z"; \
-  } while (0)
+using namespace testing_support;
 
 /// Span ends as (enter, exit) pairs, for whole-list comparisons.
 std::vector<std::pair<float, float>> ends(const SpanList& spans) {

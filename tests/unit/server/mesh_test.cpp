@@ -11,19 +11,12 @@
 #include <random>
 #include <string>
 
+#include "geometry_expect.h"
+
 namespace paprsek {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr float kEps = 1e-5f;
-
-#define EXPECT_VEC3_NEAR(a, b, eps)      \
-  do {                                   \
-    const Vec3 a_ = (a), b_ = (b);       \
-    EXPECT_NEAR(a_.x, b_.x, eps) << "x"; \
-    EXPECT_NEAR(a_.y, b_.y, eps) << "y"; \
-    EXPECT_NEAR(a_.z, b_.z, eps) << "z"; \
-  } while (0)
+using namespace testing_support;
 
 const std::filesystem::path kMeshes =
     std::filesystem::path(PAPRSEK_SOURCE_DIR) / "tests/data/meshes";
