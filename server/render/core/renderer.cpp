@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "render/core/tracer.h"
+#include "render/core/tracer_impl.h"
 #include "render/fast/fast_tracer.h"
 
 namespace paprsek {
@@ -12,20 +12,6 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-/// One pixel: the mean of N x N regularly placed primary rays.
-Color renderPixel(const World& world, const FrameRequest& req, int x, int y, TraceCounters& c) {
-  const RenderSettings& s = req.settings;
-  int n = s.samplesPerAxis;
-  Color sum;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      float px = float(x) + (float(i) + 0.5f) / float(n);
-      float py = float(y) + (float(j) + 0.5f) / float(n);
-      sum += traceRay(world, req.camera.ray(px, py, s.width, s.height), 0, RayKind::Primary, s, c);
-    }
-  return sum / float(n * n);
 }
 
 }  // namespace
@@ -68,7 +54,8 @@ FrameStats Renderer::render(const FrameRequest& request, FrameBuffers& out, Thre
     } else {
       for (int y = r.y0; y < r.y1; ++y)
         for (int x = r.x0; x < r.x1; ++x)
-          storeColor(out.image.at(x, y), renderPixel(world, request, x, y, local));
+          storeColor(out.image.at(x, y),
+                     detail::renderPixelWith(world, world, request.camera, s, x, y, local));
     }
     tileCounters_[index] = local;
     if (tilesDone) tilesDone->fetch_add(1, std::memory_order_relaxed);

@@ -29,7 +29,7 @@ struct RenderSettings {
   // measured one by one.
   TracerKind tracer = TracerKind::Fast;
   AccelKind accel = AccelKind::Bvh;
-  int packetWidth = 16;     // rays per SIMD packet: 1 (single rays), 4, 8 or 16
+  int packetWidth = 16;  // rays per SIMD packet: 1 (single rays), 4, 8 or 16
   // Test each light's last occluder first (thesis 3.1.5). Off by default:
   // with a BVH and shadow volumes it costs more tests than it saves.
   bool shadowCache = false;

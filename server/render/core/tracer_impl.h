@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "render/core/camera.h"
 #include "render/core/tracer.h"
 
 namespace paprsek::detail {
@@ -73,6 +74,22 @@ Color traceRayWith(const Queries& q, const World& world, const Ray& ray, int dep
     c += traceRayWith(q, world, b.ray, depth + 1, b.kind, settings, counters) * b.weight;
   }
   return c;
+}
+
+/// One pixel: the mean of N x N regularly placed primary rays.
+template <class Queries>
+Color renderPixelWith(const Queries& q, const World& world, const Camera& camera,
+                      const RenderSettings& s, int x, int y, TraceCounters& counters) {
+  const int n = s.samplesPerAxis;
+  Color sum;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      float px = float(x) + (float(i) + 0.5f) / float(n);
+      float py = float(y) + (float(j) + 0.5f) / float(n);
+      sum += traceRayWith(q, world, camera.ray(px, py, s.width, s.height), 0, RayKind::Primary, s,
+                          counters);
+    }
+  return sum / float(n * n);
 }
 
 }  // namespace paprsek::detail

@@ -42,6 +42,10 @@ constexpr int32_t kPartBit = 1 << 30;
 constexpr int32_t kUnboundedBit = 1 << 29;
 constexpr int32_t kIndexMask = kUnboundedBit - 1;
 
+inline int32_t primitiveId(int part, bool unbounded, size_t index) {
+  return (part ? kPartBit : 0) | (unbounded ? kUnboundedBit : 0) | int32_t(index);
+}
+
 }  // namespace paprsek::fast
 
 namespace paprsek {

@@ -31,10 +31,6 @@ vmask<N> acrossPlane(const RayPacket<N>& r, const fast::Primitive& plane, Vec3 l
   return side == side;  // the light is on the plane: every lane may cross
 }
 
-int32_t idOf(int partIndex, bool unbounded, uint32_t index) {
-  return (partIndex ? fast::kPartBit : 0) | (unbounded ? fast::kUnboundedBit : 0) | int32_t(index);
-}
-
 /// Runs `leaf(slots, reach)` over the leaves the active lanes reach. The
 /// KD-tree has no packet walk: its lanes go one by one.
 template <int N, class LeafFn>
@@ -50,7 +46,7 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
     for (uint32_t i = 0; i < part.unbounded.size(); ++i)
-      fast::testPacket(part.unbounded[i], idOf(pi, true, i), r, active, c);
+      fast::testPacket(part.unbounded[i], fast::primitiveId(pi, true, i), r, active, c);
   }
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
@@ -60,7 +56,7 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
     }
     forEachLeaf(part, r, active, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims)
-        fast::testPacket(part.bounded[index], idOf(pi, false, index), r, reach, c);
+        fast::testPacket(part.bounded[index], fast::primitiveId(pi, false, index), r, reach, c);
       return vmask<N>(false);
     });
   }
@@ -94,7 +90,7 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
       vmask<N> lanes = active;
       if (hints.light && p.kind == fast::Kind::Plane)
         lanes = lanes && acrossPlane(r, p, *hints.light);
-      test(p, idOf(pi, true, i), lanes);
+      test(p, fast::primitiveId(pi, true, i), lanes);
       if (done(active)) return blocked;
     }
   }
@@ -108,7 +104,7 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
     }
     forEachLeaf(part, r, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) {
-        test(part.bounded[index], idOf(pi, false, index), reach);
+        test(part.bounded[index], fast::primitiveId(pi, false, index), reach);
         if (done(reach)) break;
       }
       return blocked;

@@ -20,10 +20,6 @@ void traverse(const Part& part, const Ray& ray, float tMin, float& tMax, LeafFn&
     kdTraverse(part.kd, ray, tMin, tMax, leaf);
 }
 
-int32_t idOf(int partIndex, bool unbounded, size_t index) {
-  return (partIndex ? fast::kPartBit : 0) | (unbounded ? fast::kUnboundedBit : 0) | int32_t(index);
-}
-
 }  // namespace
 
 bool FastScene::intersectPart(int pi, const Ray& ray, float tMin, PrimHit& hit,
@@ -33,7 +29,8 @@ bool FastScene::intersectPart(int pi, const Ray& ray, float tMin, PrimHit& hit,
   float tMax = hit.t;
   traverse(part, ray, tMin, tMax, [&](std::span<const uint32_t> prims, float& limit) {
     for (uint32_t index : prims)
-      found |= fast::testPrimitive(part.bounded[index], idOf(pi, false, index), ray, tMin, hit, c);
+      found |= fast::testPrimitive(part.bounded[index], fast::primitiveId(pi, false, index), ray,
+                                   tMin, hit, c);
     limit = hit.t;
     return false;
   });
@@ -58,7 +55,8 @@ bool FastScene::intersect(const Ray& ray, float tMin, PrimHit& hit, TraceCounter
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
     for (size_t i = 0; i < part.unbounded.size(); ++i)
-      found |= fast::testPrimitive(part.unbounded[i], idOf(pi, true, i), ray, tMin, hit, c);
+      found |=
+          fast::testPrimitive(part.unbounded[i], fast::primitiveId(pi, true, i), ray, tMin, hit, c);
   }
   for (int pi = 0; pi < 2; ++pi) found |= intersectPart(pi, ray, tMin, hit, c);
   return found;

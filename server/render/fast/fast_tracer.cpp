@@ -65,19 +65,10 @@ void FastTracer::renderSingleRays(const TileRect& tile, Image8& image,
                                   TraceCounters& counters) const {
   const RenderSettings& s = request_.settings;
   const FastQueries queries{scene_};
-  const int n = s.samplesPerAxis;
   for (int y = tile.y0; y < tile.y1; ++y)
-    for (int x = tile.x0; x < tile.x1; ++x) {
-      Color sum;
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-          float px = float(x) + (float(i) + 0.5f) / float(n);
-          float py = float(y) + (float(j) + 0.5f) / float(n);
-          Ray ray = request_.camera.ray(px, py, s.width, s.height);
-          sum += detail::traceRayWith(queries, world_, ray, 0, RayKind::Primary, s, counters);
-        }
-      storeColor(image.at(x, y), sum / float(n * n));
-    }
+    for (int x = tile.x0; x < tile.x1; ++x)
+      storeColor(image.at(x, y),
+                 detail::renderPixelWith(queries, world_, request_.camera, s, x, y, counters));
 }
 
 template <int N>

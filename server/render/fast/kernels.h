@@ -10,16 +10,10 @@
 
 namespace paprsek::fast {
 
-/// Nearest root of the sphere in (tMin, tMax), or NaN-free false.
+/// Nearest root of the sphere in (tMin, tMax) (Sphere::intersect's rule).
 inline bool sphereHit(const Ray& ray, Vec3 center, float radius, float tMin, float tMax, float& t) {
-  const Vec3 oc = ray.origin - center;
-  const float a = dot(ray.dir, ray.dir);
-  const float b = dot(oc, ray.dir);
-  const Vec3 l = oc - ray.dir * (b / a);
-  const float disc = a * (radius * radius - dot(l, l));
-  if (!(disc >= 0)) return false;
   float t0, t1;
-  detail::quadraticRoots(a, b, dot(oc, oc) - radius * radius, disc, t0, t1);
+  if (!detail::sphereRoots(ray, center, radius, t0, t1)) return false;
   if (t0 > tMin && t0 < tMax) return t = t0, true;
   if (t1 > tMin && t1 < tMax) return t = t1, true;
   return false;

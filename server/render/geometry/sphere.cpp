@@ -4,24 +4,8 @@
 #include "render/geometry/quadratic.h"
 
 namespace paprsek {
-namespace {
 
-/// The line's parameters where it meets the sphere (thesis 2.2.1 with the
-/// halved B). False when it misses; t0 == t1 when it is tangent.
-bool sphereRoots(const Ray& ray, Vec3 center, float radius, float& t0, float& t1) {
-  const Vec3 oc = ray.origin - center;
-  const float a = dot(ray.dir, ray.dir);
-  const float b = dot(oc, ray.dir);
-  // b^2 - a c written through the closest approach l, which loses far less
-  // precision than the textbook form for distant spheres.
-  const Vec3 l = oc - ray.dir * (b / a);
-  const float disc = a * (radius * radius - dot(l, l));
-  if (!(disc >= 0)) return false;
-  detail::quadraticRoots(a, b, dot(oc, oc) - radius * radius, disc, t0, t1);
-  return true;
-}
-
-}  // namespace
+using detail::sphereRoots;
 
 Sphere::Sphere(Vec3 center, float radius, uint32_t material)
     : center_(center), radius_(radius), material_(material) {}
