@@ -131,6 +131,13 @@ FRAME_HEADER = ["case", "size", "threads", "variant", "frames", "first frame ms"
 
 # --- sections ------------------------------------------------------------------
 
+def shown_command(command):
+    """The command as run, with file arguments named without their folders."""
+    words = command.split()
+    return " ".join(os.path.basename(w) if i > 0 and words[i - 1] in ("--json", "--mesh") else w
+                    for i, w in enumerate(words))
+
+
 def machine_section(report):
     m = report.get("machine", {})
     o = report.get("options", {})
@@ -144,7 +151,7 @@ def machine_section(report):
         f"- Embree: {embree['version']} (Debian), native 16-wide packets: "
         f"{'yes' if embree.get('native_ray16') else 'no'}" if embree else "- Embree: not built in",
         f"- Date: {m.get('date', '?')}",
-        f"- Command: `{o.get('command', 'paprsek-bench')}` ({'full' if o.get('full') else 'short'} run: "
+        f"- Command: `{shown_command(o.get('command', 'paprsek-bench'))}` ({'full' if o.get('full') else 'short'} run: "
         f"median of {o.get('reps')} repetitions per ray measurement, of up to {o.get('frames')} frames "
         f"per renderer measurement, after a warm-up)",
     ]

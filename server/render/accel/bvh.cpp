@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <future>
+#include <numeric>
+#include <thread>
 
 namespace paprsek {
 namespace {
@@ -12,25 +15,39 @@ struct Range {
   uint32_t size() const { return end - begin; }
 };
 
+/// A primitive as the builder moves it: its box and centroid travel with
+/// its index, so each pass over a node's range reads memory in order.
+struct Item {
+  Aabb box;
+  Vec3 centroid;
+  uint32_t index;
+};
+
 /// Top-down binned SAH builder (Wald 2007): primitives are binned by
-/// centroid along the widest centroid axis; the cheapest bin boundary wins,
-/// or a leaf when no split beats testing every primitive.
+/// centroid along each axis; the cheapest bin boundary wins, or a leaf
+/// when no split beats testing every primitive. The two halves of a large
+/// node are built on two threads.
 class Builder {
+  static constexpr int kMaxBins = 32;
+  static constexpr uint32_t kMaxLeaf = 64;         // fits BvhNode::count with room to spare
+  static constexpr uint32_t kParallelMin = 20000;  // below this a thread costs more than it saves
+
  public:
   Builder(std::span<const Aabb> boxes, const BvhOptions& options)
-      : boxes_(boxes), options_(options), centroids_(boxes.size()), order_(boxes.size()) {
-    for (size_t i = 0; i < boxes.size(); ++i) {
-      centroids_[i] = boxes[i].center();
-      order_[i] = uint32_t(i);
-    }
+      : options_(options), items_(boxes.size()) {
+    for (size_t i = 0; i < boxes.size(); ++i)
+      items_[i] = {boxes[i], boxes[i].center(), uint32_t(i)};
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    while ((1u << parallelDepth_) < 2 * cores && parallelDepth_ < 6) ++parallelDepth_;
   }
 
   Bvh::Output run() {
     Bvh::Output out;
-    out.nodes.reserve(2 * boxes_.size());
+    out.nodes.reserve(2 * items_.size());
     out.nodes.emplace_back();
-    build(out, 0, {0, uint32_t(boxes_.size())}, 1);
-    out.order = std::move(order_);
+    build(out, 0, {0, uint32_t(items_.size())}, 1);
+    out.order.resize(items_.size());
+    for (size_t i = 0; i < items_.size(); ++i) out.order[i] = items_[i].index;
     return out;
   }
 
@@ -41,72 +58,89 @@ class Builder {
     float cost = 0;
   };
 
-  Aabb boundsOf(Range r) const {
-    Aabb b;
-    for (uint32_t i = r.begin; i < r.end; ++i) b.extend(boxes_[order_[i]]);
+  struct Bounds {
+    Aabb box, centroids;
+  };
+
+  Bounds boundsOf(Range r) const {
+    Bounds b;
+    for (uint32_t i = r.begin; i < r.end; ++i) {
+      b.box.extend(items_[i].box);
+      b.centroids.extend(items_[i].centroid);
+    }
     return b;
   }
 
-  Aabb centroidBoundsOf(Range r) const {
-    Aabb b;
-    for (uint32_t i = r.begin; i < r.end; ++i) b.extend(centroids_[order_[i]]);
-    return b;
-  }
-
+  /// Bins every axis in one pass over the range, then sweeps each axis
+  /// for its cheapest boundary (axes and bins in order, first best kept).
   Split bestSplit(Range r, const Aabb& centroidBounds) const {
-    Split best;
-    int bins = std::clamp(options_.bins, 2, kMaxBins);
+    const int bins = std::clamp(options_.bins, 2, kMaxBins);
+    std::array<std::array<Aabb, kMaxBins>, 3> binBoxes{};
+    std::array<std::array<uint32_t, kMaxBins>, 3> binCounts{};
+    std::array<float, 3> lo{}, scale{};
+    std::array<bool, 3> open{};
     for (int axis = 0; axis < 3; ++axis) {
-      float lo = centroidBounds.lo[axis], extent = centroidBounds.hi[axis] - lo;
-      if (!(extent > 0)) continue;
-      std::array<Aabb, kMaxBins> binBoxes{};
-      std::array<uint32_t, kMaxBins> binCounts{};
-      float scale = float(bins) / extent;
-      for (uint32_t i = r.begin; i < r.end; ++i) {
-        uint32_t p = order_[i];
-        int b = std::min(bins - 1, int((centroids_[p][axis] - lo) * scale));
-        binBoxes[size_t(b)].extend(boxes_[p]);
-        ++binCounts[size_t(b)];
-      }
-      // Sweep from the right to get the area and count above each boundary.
-      std::array<float, kMaxBins> rightCost{};
-      Aabb acc;
-      uint32_t count = 0;
-      for (int b = bins - 1; b > 0; --b) {
-        acc.extend(binBoxes[size_t(b)]);
-        count += binCounts[size_t(b)];
-        rightCost[size_t(b)] = acc.surfaceArea() * float(count);
-      }
-      acc = {};
-      count = 0;
-      for (int b = 0; b < bins - 1; ++b) {
-        acc.extend(binBoxes[size_t(b)]);
-        count += binCounts[size_t(b)];
-        float cost = acc.surfaceArea() * float(count) + rightCost[size_t(b) + 1];
-        if (count == 0 || count == r.size()) continue;
-        if (best.axis < 0 || cost < best.cost) best = {axis, lo + float(b + 1) / scale, cost};
+      lo[axis] = centroidBounds.lo[axis];
+      const float extent = centroidBounds.hi[axis] - lo[axis];
+      open[axis] = extent > 0;
+      scale[axis] = open[axis] ? float(bins) / extent : 0;
+    }
+    for (uint32_t i = r.begin; i < r.end; ++i) {
+      const Item& it = items_[i];
+      for (int axis = 0; axis < 3; ++axis) {
+        if (!open[axis]) continue;
+        const int b = std::min(bins - 1, int((it.centroid[axis] - lo[axis]) * scale[axis]));
+        binBoxes[size_t(axis)][size_t(b)].extend(it.box);
+        ++binCounts[size_t(axis)][size_t(b)];
       }
     }
+    Split best;
+    for (int axis = 0; axis < 3; ++axis)
+      if (open[axis])
+        sweep(axis, bins, binBoxes[size_t(axis)], binCounts[size_t(axis)], lo[axis], scale[axis],
+              r.size(), best);
     return best;
   }
 
+  static void sweep(int axis, int bins, const std::array<Aabb, kMaxBins>& boxes,
+                    const std::array<uint32_t, kMaxBins>& counts, float lo, float scale,
+                    uint32_t total, Split& best) {
+    // Sweep from the right to get the area and count above each boundary.
+    std::array<float, kMaxBins> rightCost{};
+    Aabb acc;
+    uint32_t count = 0;
+    for (int b = bins - 1; b > 0; --b) {
+      acc.extend(boxes[size_t(b)]);
+      count += counts[size_t(b)];
+      rightCost[size_t(b)] = acc.surfaceArea() * float(count);
+    }
+    acc = {};
+    count = 0;
+    for (int b = 0; b < bins - 1; ++b) {
+      acc.extend(boxes[size_t(b)]);
+      count += counts[size_t(b)];
+      float cost = acc.surfaceArea() * float(count) + rightCost[size_t(b) + 1];
+      if (count == 0 || count == total) continue;
+      if (best.axis < 0 || cost < best.cost) best = {axis, lo + float(b + 1) / scale, cost};
+    }
+  }
+
   uint32_t partition(Range r, const Split& split) {
-    auto mid = std::partition(order_.begin() + r.begin, order_.begin() + r.end, [&](uint32_t p) {
-      return centroids_[p][split.axis] < split.position;
-    });
-    return uint32_t(mid - order_.begin());
+    auto mid =
+        std::partition(items_.begin() + r.begin, items_.begin() + r.end,
+                       [&](const Item& it) { return it.centroid[split.axis] < split.position; });
+    return uint32_t(mid - items_.begin());
   }
 
   /// Median split on the widest centroid axis: for coincident centroids
   /// and for the depth limit, where SAH binning cannot separate.
-  uint32_t medianSplit(Range r, int& axis) {
-    Aabb cb = centroidBoundsOf(r);
-    Vec3 e = cb.extent();
+  uint32_t medianSplit(Range r, const Aabb& centroidBounds, int& axis) {
+    Vec3 e = centroidBounds.extent();
     axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
     uint32_t mid = r.begin + r.size() / 2;
     std::nth_element(
-        order_.begin() + r.begin, order_.begin() + mid, order_.begin() + r.end,
-        [&](uint32_t a, uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
+        items_.begin() + r.begin, items_.begin() + mid, items_.begin() + r.end,
+        [&](const Item& a, const Item& b) { return a.centroid[axis] < b.centroid[axis]; });
     return mid;
   }
 
@@ -118,9 +152,9 @@ class Builder {
 
   void build(Bvh::Output& out, size_t index, Range r, int depth) {
     out.depth = std::max(out.depth, depth);
-    Aabb bounds = boundsOf(r);
-    out.nodes[index].lo = bounds.lo;
-    out.nodes[index].hi = bounds.hi;
+    const Bounds bounds = boundsOf(r);
+    out.nodes[index].lo = bounds.box.lo;
+    out.nodes[index].hi = bounds.box.hi;
     if (r.size() <= uint32_t(std::max(1, options_.maxLeafSize)) && r.size() < kMaxLeaf) {
       makeLeaf(out.nodes[index], r);
       return;
@@ -128,11 +162,11 @@ class Builder {
     int axis = 0;
     uint32_t mid = 0;
     bool forced = depth >= Bvh::kMaxDepth - 2;
-    Split split = forced ? Split{} : bestSplit(r, centroidBoundsOf(r));
+    Split split = forced ? Split{} : bestSplit(r, bounds.centroids);
     if (split.axis >= 0) {
-      float leafCost = options_.intersectionCost * float(r.size()) * bounds.surfaceArea();
-      float splitCost =
-          options_.traversalCost * bounds.surfaceArea() + options_.intersectionCost * split.cost;
+      const float area = bounds.box.surfaceArea();
+      float leafCost = options_.intersectionCost * float(r.size()) * area;
+      float splitCost = options_.traversalCost * area + options_.intersectionCost * split.cost;
       if (splitCost >= leafCost && r.size() < kMaxLeaf) {
         makeLeaf(out.nodes[index], r);
         return;
@@ -140,7 +174,7 @@ class Builder {
       axis = split.axis;
       mid = partition(r, split);
     } else {
-      mid = medianSplit(r, axis);
+      mid = medianSplit(r, bounds.centroids, axis);
     }
     uint32_t left = uint32_t(out.nodes.size());
     out.nodes[index].offset = left;
@@ -148,17 +182,40 @@ class Builder {
     out.nodes[index].axis = uint16_t(axis);
     out.nodes.emplace_back();
     out.nodes.emplace_back();
+    if (depth <= parallelDepth_ && r.size() >= kParallelMin) {
+      buildInParallel(out, left, {r.begin, mid}, {mid, r.end}, depth + 1);
+      return;
+    }
     build(out, left, {r.begin, mid}, depth + 1);
     build(out, left + 1, {mid, r.end}, depth + 1);
   }
 
-  static constexpr int kMaxBins = 32;
-  static constexpr uint32_t kMaxLeaf = 64;  // fits BvhNode::count with room to spare
+  /// The left half on another thread into its own nodes, spliced in after.
+  void buildInParallel(Bvh::Output& out, uint32_t left, Range l, Range r, int depth) {
+    Bvh::Output sub;
+    sub.nodes.reserve(2 * l.size());
+    sub.nodes.emplace_back();
+    auto task = std::async(std::launch::async, [&] { build(sub, 0, l, depth); });
+    build(out, left + 1, r, depth);
+    task.get();
+    splice(out, left, sub);
+  }
 
-  std::span<const Aabb> boxes_;
+  /// Puts sub's root at `at` and the rest of sub after out's nodes.
+  static void splice(Bvh::Output& out, uint32_t at, const Bvh::Output& sub) {
+    const uint32_t base = uint32_t(out.nodes.size()) - 1;  // sub index i >= 1 goes to base + i
+    auto moved = [&](BvhNode n) {
+      if (!n.isLeaf()) n.offset += base;
+      return n;
+    };
+    out.nodes[at] = moved(sub.nodes[0]);
+    for (size_t i = 1; i < sub.nodes.size(); ++i) out.nodes.push_back(moved(sub.nodes[i]));
+    out.depth = std::max(out.depth, sub.depth);
+  }
+
   BvhOptions options_;
-  std::vector<Vec3> centroids_;
-  std::vector<uint32_t> order_;
+  std::vector<Item> items_;
+  int parallelDepth_ = 0;
 };
 
 }  // namespace
@@ -172,5 +229,7 @@ Bvh Bvh::build(std::span<const Aabb> boxes, const BvhOptions& options) {
   bvh.depth_ = out.depth;
   return bvh;
 }
+
+void Bvh::renumberInLeafOrder() { std::iota(order_.begin(), order_.end(), 0u); }
 
 }  // namespace paprsek

@@ -42,6 +42,10 @@ class Bvh {
   std::span<const uint32_t> order() const { return order_; }
   bool empty() const { return nodes_.empty(); }
   int depth() const { return depth_; }
+  /// For a caller that has put its primitives in leaf order (primitive i
+  /// moved to the slot of i in order()): order() becomes the identity, so
+  /// each leaf's primitives lie side by side in memory.
+  void renumberInLeafOrder();
 
   /// What a builder produces.
   struct Output {

@@ -81,17 +81,22 @@ struct SlabPacket {
   std::array<bool, 3> negative;  // of the first active lane: the packet's common order
 };
 
+/// The lanes whose rays reach the box [lo, hi] within (tMin, tMax).
 template <int N>
-vmask<N> slabHit(const BvhNode& n, const SlabPacket<N>& p, const vfloat<N>& tMin,
-                 const vfloat<N>& tMax) {
-  vfloat<N> t0x = (n.lo.x - p.ox) * p.ix, t1x = (n.hi.x - p.ox) * p.ix;
-  vfloat<N> t0y = (n.lo.y - p.oy) * p.iy, t1y = (n.hi.y - p.oy) * p.iy;
-  vfloat<N> t0z = (n.lo.z - p.oz) * p.iz, t1z = (n.hi.z - p.oz) * p.iz;
-  vfloat<N> enter = stdx::max(stdx::max(stdx::min(t0x, t1x), stdx::min(t0y, t1y)),
-                              stdx::max(stdx::min(t0z, t1z), tMin));
-  vfloat<N> exit = stdx::min(stdx::min(stdx::max(t0x, t1x), stdx::max(t0y, t1y)),
-                             stdx::min(stdx::max(t0z, t1z), tMax));
+PAPRSEK_SIMD_INLINE vmask<N> slabHit(Vec3 lo, Vec3 hi, const SlabPacket<N>& p,
+                                     const vfloat<N>& tMin, const vfloat<N>& tMax) {
+  vfloat<N> t0x = (lo.x - p.ox) * p.ix, t1x = (hi.x - p.ox) * p.ix;
+  vfloat<N> t0y = (lo.y - p.oy) * p.iy, t1y = (hi.y - p.oy) * p.iy;
+  vfloat<N> t0z = (lo.z - p.oz) * p.iz, t1z = (hi.z - p.oz) * p.iz;
+  vfloat<N> enter = vmax(vmax(vmin(t0x, t1x), vmin(t0y, t1y)), vmax(vmin(t0z, t1z), tMin));
+  vfloat<N> exit = vmin(vmin(vmax(t0x, t1x), vmax(t0y, t1y)), vmin(vmax(t0z, t1z), tMax));
   return enter <= exit;
+}
+
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> slabHit(const BvhNode& n, const SlabPacket<N>& p,
+                                     const vfloat<N>& tMin, const vfloat<N>& tMax) {
+  return slabHit(n.lo, n.hi, p, tMin, tMax);
 }
 
 /// Packet traversal: a node is entered when any active lane's ray reaches
@@ -100,8 +105,9 @@ vmask<N> slabHit(const BvhNode& n, const SlabPacket<N>& p, const vfloat<N>& tMin
 /// tMax (the caller's, passed here by reference) and returns the lanes that
 /// are finished (any-hit); traversal ends when no lane is left.
 template <int N, class LeafFn>
-void bvhTraversePacket(const Bvh& bvh, const SlabPacket<N>& p, const vfloat<N>& tMin,
-                       const vfloat<N>& tMax, vmask<N> active, LeafFn&& leaf) {
+PAPRSEK_SIMD_FLATTEN void bvhTraversePacket(const Bvh& bvh, const SlabPacket<N>& p,
+                                            const vfloat<N>& tMin, const vfloat<N>& tMax,
+                                            vmask<N> active, LeafFn&& leaf) {
   if (bvh.empty() || stdx::none_of(active)) return;
   const std::span<const BvhNode> nodes = bvh.nodes();
   uint32_t stack[Bvh::kMaxDepth];

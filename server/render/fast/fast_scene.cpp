@@ -67,8 +67,48 @@ Aabb primitiveBounds(const Primitive& p) {
   }
 }
 
+/// The BVH, with the primitives moved into its leaf order and spheres and
+/// triangles packed for the packet kernels.
+void buildBvh(Part& part, std::span<const Aabb> boxes) {
+  part.bvh = Bvh::build(boxes);
+  // In place, cycle by cycle: bounded[slot] = old bounded[order[slot]]
+  // (a second array of a million primitives costs more in page faults).
+  const std::span<const uint32_t> order = part.bvh.order();
+  std::vector<bool> placed(order.size(), false);
+  for (size_t start = 0; start < order.size(); ++start) {
+    if (placed[start]) continue;
+    const Primitive first = part.bounded[start];
+    size_t slot = start;
+    for (;;) {
+      placed[slot] = true;
+      const size_t from = order[slot];
+      if (from == start) break;
+      part.bounded[slot] = part.bounded[from];
+      slot = from;
+    }
+    part.bounded[slot] = first;
+  }
+  part.bvh.renumberInLeafOrder();
+  part.wide = WideBvh::collapse(part.bvh);
+  part.packed.resize(part.bounded.size());
+  for (size_t i = 0; i < part.bounded.size(); ++i) {
+    const Primitive& p = part.bounded[i];
+    if (p.kind == Kind::Triangle || p.kind == Kind::MeshTriangle)
+      part.packed[i] = {p.a, p.b - p.a, p.c - p.a, fast::PackedPrimitive::Triangle};
+    else if (p.kind == Kind::Sphere)
+      part.packed[i] = {p.a, p.b, {}, fast::PackedPrimitive::Sphere};
+  }
+}
+
 std::shared_ptr<const Part> buildPart(const World& world, bool moving, const FastOptions& options) {
   auto part = std::make_shared<Part>();
+  size_t count = 0;  // reserved up front: a large mesh would otherwise be copied ~20 times
+  for (size_t i = 0; i < world.objectCount(); ++i) {
+    if (world.scene().objects[i].motion.has_value() != moving) continue;
+    const auto* mesh = dynamic_cast<const Mesh*>(world.scene().objects[i].shape.get());
+    count += mesh ? mesh->data().triangles.size() : 1;
+  }
+  part->bounded.reserve(count);
   for (size_t i = 0; i < world.objectCount(); ++i)
     if (world.scene().objects[i].motion.has_value() == moving) addObject(world, i, *part);
   std::vector<Aabb> boxes;
@@ -78,7 +118,7 @@ std::shared_ptr<const Part> buildPart(const World& world, bool moving, const Fas
   if (options.accel == AccelKind::KdTree)
     part->kd = KdTree::build(boxes);
   else
-    part->bvh = Bvh::build(boxes);
+    buildBvh(*part, boxes);
   return part;
 }
 

@@ -6,6 +6,7 @@
 
 #include "render/accel/bvh.h"
 #include "render/accel/kdtree.h"
+#include "render/accel/wide_bvh.h"
 #include "render/fast/fast_scene.h"
 #include "render/geometry/mesh.h"
 
@@ -26,13 +27,26 @@ struct Primitive {
   bool textured = false;  // that material has a texture (shading then needs uv)
 };
 
+/// What the packet kernels of spheres and triangles read, kept beside
+/// its neighbours in leaf order so a leaf's primitives share cache lines.
+/// Triangle: the first vertex and the edges from it (as
+/// detail::intersectTriangle works them out); sphere: a = centre, e1.x =
+/// radius. Other primitives are tested through Part::bounded.
+struct PackedPrimitive {
+  enum Kind : uint32_t { Other, Triangle, Sphere };
+  Vec3 a, e1, e2;
+  Kind kind = Other;
+};
+
 /// One acceleration structure with its primitives: the static objects
 /// (built once per scene) or the moving ones (rebuilt every frame).
 struct Part {
-  std::vector<Primitive> bounded;    // indexed by the structure's leaves
-  std::vector<Primitive> unbounded;  // planes and infinite solids, tested by every ray
+  std::vector<Primitive> bounded;       // indexed by the structure's leaves (BVH: in leaf order)
+  std::vector<PackedPrimitive> packed;  // BVH: one per bounded primitive
+  std::vector<Primitive> unbounded;     // planes and infinite solids, tested by every ray
   AccelKind accel = AccelKind::Bvh;
   Bvh bvh;
+  WideBvh wide;  // the BVH collapsed for coherent packets
   KdTree kd;
 };
 

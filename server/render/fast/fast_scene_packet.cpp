@@ -2,6 +2,7 @@
 // packet, then one shared walk of each acceleration structure.
 
 #include "render/accel/bvh_traverse.h"
+#include "render/accel/wide_traverse.h"
 #include "render/fast/fast_scene_impl.h"
 #include "render/fast/packet_kernels.h"
 
@@ -31,11 +32,23 @@ vmask<N> acrossPlane(const RayPacket<N>& r, const fast::Primitive& plane, Vec3 l
   return side == side;  // the light is on the plane: every lane may cross
 }
 
-/// Runs `leaf(slots, reach)` over the leaves the active lanes reach. The
-/// KD-tree has no packet walk: its lanes go one by one.
+/// Runs `leaf(slots, reach)` over the leaves the active lanes reach: the
+/// wide BVH when the lanes' directions agree in sign (primary and shadow
+/// packets), else the binary one. The KD-tree has no packet walk: its
+/// lanes go one by one.
 template <int N, class LeafFn>
 void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
-  bvhTraversePacket(part.bvh, slabPacket(r, active), r.tMin, r.tMax, active, leaf);
+  const SlabPacket<N> p = slabPacket(r, active);
+  PacketInterval interval;
+  auto prefetch = [&](uint32_t first, uint32_t count) {
+    const char* data = reinterpret_cast<const char*>(&part.packed[first]);
+    for (size_t line = 0; line < count * sizeof(fast::PackedPrimitive); line += 64)
+      __builtin_prefetch(data + line);
+  };
+  if (!part.wide.empty() && packetInterval(p, r.tMin, active, interval))
+    wideTraversePacket(part.wide, p, interval, r.tMin, r.tMax, active, leaf, prefetch);
+  else
+    bvhTraversePacket(part.bvh, p, r.tMin, r.tMax, active, leaf);
 }
 
 }  // namespace
@@ -55,8 +68,13 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
       continue;
     }
     forEachLeaf(part, r, active, [&](std::span<const uint32_t> prims, vmask<N> reach) {
-      for (uint32_t index : prims)
-        fast::testPacket(part.bounded[index], fast::primitiveId(pi, false, index), r, reach, c);
+      for (uint32_t index : prims) {
+        const int32_t id = fast::primitiveId(pi, false, index);
+        if (part.packed[index].kind != fast::PackedPrimitive::Other)
+          fast::testPacked(part.packed[index], id, r, reach, c);
+        else
+          fast::testPacket(part.bounded[index], id, r, reach, c);
+      }
       return vmask<N>(false);
     });
   }
@@ -69,11 +87,13 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
   vmask<N> blocked(false);
   if (stdx::none_of(active)) return blocked;
   RayPacket<N> r = packet;  // hits shorten its tMax; the caller's stays as given
-  auto test = [&](const fast::Primitive& p, int32_t id, vmask<N> lanes) {
-    const vmask<N> h = fast::testPacket(p, id, r, lanes && !blocked, c);
+  auto record = [&](vmask<N> h, int32_t id) {
     if (stdx::none_of(h)) return;
     blocked = blocked || h;
     if (blocker) *blocker = id;
+  };
+  auto test = [&](const fast::Primitive& p, int32_t id, vmask<N> lanes) {
+    record(fast::testPacket(p, id, r, lanes && !blocked, c), id);
   };
   auto done = [&](vmask<N> lanes) { return stdx::all_of(blocked || !lanes); };
   // Shadow cache (thesis 3.1.5): the last occluder first; neighbouring
@@ -104,7 +124,11 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
     }
     forEachLeaf(part, r, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) {
-        test(part.bounded[index], fast::primitiveId(pi, false, index), reach);
+        const int32_t id = fast::primitiveId(pi, false, index);
+        if (part.packed[index].kind != fast::PackedPrimitive::Other)
+          record(fast::testPacked(part.packed[index], id, r, reach && !blocked, c), id);
+        else
+          test(part.bounded[index], id, reach);
         if (done(reach)) break;
       }
       return blocked;

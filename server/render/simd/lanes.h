@@ -13,6 +13,11 @@
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 
+// GCC 12 leaves small simd operations (masked assignment, min, max) as
+// out-of-line calls once a function is large; the hot kernels inline them.
+#define PAPRSEK_SIMD_INLINE [[gnu::always_inline]] inline
+#define PAPRSEK_SIMD_FLATTEN [[gnu::flatten]]
+
 namespace paprsek {
 
 namespace stdx = std::experimental;
@@ -45,6 +50,29 @@ inline vimask<N> toIntMask(const vmask<N>& m) {
 template <int N>
 inline vmask<N> toFloatMask(const vimask<N>& m) {
   return stdx::__proposed::static_simd_cast<vfloat<N>>(m);
+}
+
+// Lane-wise minimum and maximum with stdx::min's and stdx::max's rules
+// (a < b ? a : b, a > b ? a : b; a NaN gives b). libstdc++ 12 never inlines
+// its own on fixed_size vectors: every use is a call, in the hottest loops.
+template <class V>
+PAPRSEK_SIMD_INLINE V vmin(const V& a, const V& b) {
+  V r = b;
+  where(a < b, r) = a;
+  return r;
+}
+
+template <class V>
+PAPRSEK_SIMD_INLINE V vmax(const V& a, const V& b) {
+  V r = b;
+  where(a > b, r) = a;
+  return r;
+}
+
+/// stdx::clamp: vmin(hi, vmax(lo, v)).
+template <class V>
+PAPRSEK_SIMD_INLINE V vclamp(const V& v, const V& lo, const V& hi) {
+  return vmin(hi, vmax(lo, v));
 }
 
 }  // namespace paprsek

@@ -40,7 +40,7 @@ vfloat<N> log2Positive(const vfloat<N>& x) {
 /// 2^y, flushing to 0 below 2^-126 and saturating to +inf above 2^128.
 template <int N>
 vfloat<N> exp2Fast(vfloat<N> y) {
-  y = stdx::clamp(y, vfloat<N>(-126.0f), vfloat<N>(128.0f));
+  y = vclamp(y, vfloat<N>(-126.0f), vfloat<N>(128.0f));
   const vfloat<N> whole = stdx::round(y);
   const vfloat<N> f = (y - whole) * 0.69314718055994531f;  // in [-ln2/2, ln2/2]
   const vfloat<N> p =
@@ -49,7 +49,7 @@ vfloat<N> exp2Fast(vfloat<N> y) {
                                    f * (1.0f / 24 +
                                         f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
   const vint<N> e = stdx::static_simd_cast<vint<N>>(whole);
-  vfloat<N> scaled = p * asFloat<N>((stdx::clamp(e, vint<N>(-126), vint<N>(127)) + 127) << 23);
+  vfloat<N> scaled = p * asFloat<N>((vclamp(e, vint<N>(-126), vint<N>(127)) + 127) << 23);
   where(y <= -126.0f, scaled) = 0.0f;
   where(y >= 128.0f, scaled) = std::numeric_limits<float>::infinity();
   return scaled;
@@ -58,7 +58,7 @@ vfloat<N> exp2Fast(vfloat<N> y) {
 /// x^y for x > 0 (the Phong highlight (R.V)^shininess); 0 for x <= 0.
 template <int N>
 vfloat<N> powPositive(const vfloat<N>& x, const vfloat<N>& y) {
-  vfloat<N> r = exp2Fast<N>(y * log2Positive<N>(stdx::max(x, vfloat<N>(1e-30f))));
+  vfloat<N> r = exp2Fast<N>(y * log2Positive<N>(vmax(x, vfloat<N>(1e-30f))));
   where(x <= 0.0f, r) = 0.0f;
   return r;
 }
