@@ -10,9 +10,12 @@ add_library(paprsek_common STATIC
   protocol/message_type.cpp
   protocol/server_codec.cpp
   protocol/settings.cpp
+  protocol/settings_table.cpp
   protocol/stats.cpp
   protocol/value.cpp
   protocol/wire_reader.cpp
   protocol/wire_writer.cpp)
 target_include_directories(paprsek_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paprsek_common PUBLIC paprsek_options PRIVATE OpenSSL::Crypto)
+
+add_subdirectory(grid)

@@ -27,9 +27,10 @@ paprsek_render_area(paprsek_geometry DIRS geometry
 paprsek_render_area(paprsek_scene DIRS scene
   PUBLIC paprsek_geometry paprsek_texture PRIVATE nlohmann_json::nlohmann_json)
 # core: the frame entry point with the reference tracer (core/) and the fast
-# tracer (fast/), which dispatch to each other's per-frame scene forms.
-paprsek_render_area(paprsek_core DIRS core fast
-  PUBLIC paprsek_scene paprsek_accel TBB::tbb Threads::Threads
+# tracer (fast/), which dispatch to each other's per-frame scene forms, and
+# adaptive subsampling (subsample/) over either.
+paprsek_render_area(paprsek_core DIRS core fast subsample
+  PUBLIC paprsek_scene paprsek_accel paprsek_grid TBB::tbb Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(paprsek_render INTERFACE)
@@ -62,12 +63,14 @@ target_compile_definitions(paprsek_asio INTERFACE BOOST_ASIO_SEPARATE_COMPILATIO
 # Sessions, scheduler, encoder stage, acceptor: the server minus its main.
 add_library(paprsek_net STATIC
   net/asio_impl.cpp
+  net/auth_limiter.cpp
   net/encoder_stage.cpp
   net/scene_catalog.cpp
   net/scheduler.cpp
   net/server.cpp
   net/session.cpp
   net/session_handlers.cpp
+  net/session_write.cpp
   net/stream_state.cpp
   net/wire_convert.cpp)
 target_include_directories(paprsek_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -90,11 +93,16 @@ add_library(paprsek_probe STATIC
   probe/connection.cpp
   probe/jpeg_decode.cpp
   probe/report.cpp
-  probe/run.cpp)
+  probe/run.cpp
+  probe/soak.cpp)
 target_include_directories(paprsek_probe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paprsek_probe PUBLIC paprsek_common paprsek_texture
   nlohmann_json::nlohmann_json PRIVATE libjpeg-turbo::turbojpeg)
 
 add_executable(paprsek-probe apps/probe_main.cpp)
 target_link_libraries(paprsek-probe PRIVATE paprsek_probe CLI11::CLI11)
+
+# A time-bounded soak: many probe clients against one server (run by hand).
+add_executable(paprsek-soak apps/soak_main.cpp)
+target_link_libraries(paprsek-soak PRIVATE paprsek_probe CLI11::CLI11)
 # --- server and probe (end)

@@ -20,6 +20,7 @@ void runTechniquesSection(Context& ctx);  // techniques.cpp
 void runLightsSection(Context& ctx);      // lights.cpp
 void runAccelSection(Context& ctx);       // accel.cpp
 void runObjectsSection(Context& ctx);     // objects.cpp
+void runSubsampleSection(Context& ctx);   // subsample.cpp
 
 inline constexpr Section kSections[] = {
     {"mesh", "the same rays through our tracer and Embree, on a scanned and a generated mesh",
@@ -31,6 +32,8 @@ inline constexpr Section kSections[] = {
      runLightsSection},
     {"accel", "BVH against KD-tree: build and trace on every scene", runAccelSection},
     {"objects", "frame time against object count, 1k to 1M spheres", runObjectsSection},
+    {"subsample", "adaptive subsampling: grid size, fill mode and pixel size against full quality",
+     runSubsampleSection},
 };
 
 }  // namespace paprsek::bench

@@ -12,7 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "grid/reconstruct.h"
 #include "render/core/renderer.h"
+#include "render/subsample/missed_objects.h"
+#include "render/subsample/quality.h"
 #include "render/scene/scene_loader.h"
 #include "render/texture/image_io.h"
 
@@ -35,15 +38,20 @@ struct Options {
   TracerKind tracer = TracerKind::Fast;
   AccelKind accel = AccelKind::Bvh;
   int packet = 16;
+  int scale = 1;
+  // Adaptive subsampling (thesis 3.2.1): on when --grid is given.
+  std::string grid;
+  SubsampleSettings subsample;
+  bool gridOverlay = false;
+  bool compareFull = false;
 };
 
 /// Parses "WxH"; throws CLI::ValidationError naming the flag.
-std::pair<int, int> parseSize(const std::string& text) {
+std::pair<int, int> parseSize(const std::string& text, const std::string& flag = "--size") {
   int w = 0, h = 0;
   char x = 0, rest = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X'))
-    throw CLI::ValidationError("--size",
-                               "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + text + "'");
+    throw CLI::ValidationError(flag, "expected WIDTHxHEIGHT, e.g. 80x60, got '" + text + "'");
   return {w, h};
 }
 
@@ -95,6 +103,28 @@ FrameStats renderWithProgress(Renderer& renderer, const FrameRequest& request, F
   return result.get();
 }
 
+/// --compare-full: the same frame at full quality, and how the subsampled
+/// one compares with it.
+void compareWithFull(Renderer& renderer, const FrameRequest& request, const FrameBuffers& sub,
+                     const FrameStats& subStats, ThreadPool& pool) {
+  FrameRequest full = request;
+  full.settings.subsample.enabled = false;
+  FrameBuffers fullOut;
+  FrameStats fullStats = renderer.render(full, fullOut, pool);
+  const Image8& a = request.settings.scale > 1 ? sub.traced : sub.image;
+  const Image8& b = request.settings.scale > 1 ? fullOut.traced : fullOut.image;
+  const Subsampler& sampler = renderer.subsampler();
+  // objectIds renders nothing, so the subsampler still holds the grid's samples.
+  size_t missed = missedObjects(renderer.objectIds(full, pool), sub.grid,
+                                [&](uint32_t i) { return sampler.sampleObject(i); });
+  std::cout << "compare with full quality:\n"
+            << "  psnr_db " << psnr(a, b) << "\n  ssim " << ssim(a, b)
+            << "\n  pixels_identical " << fractionWithin(a, b, 0)
+            << "\n  pixels_within_1 " << fractionWithin(a, b, 1) << "\n  objects_missed " << missed
+            << "\n  subsampled_ms " << subStats.totalMs << "\n  full_ms " << fullStats.totalMs
+            << "\n  speedup " << fullStats.totalMs / subStats.totalMs << "\n";
+}
+
 int run(const Options& o) {
   auto scene = std::make_shared<const Scene>(loadScene(o.scene));
   FrameRequest request{o.camera.empty() ? sceneCamera(*scene) : parseCamera(o.camera), {}, o.time};
@@ -107,18 +137,57 @@ int run(const Options& o) {
   s.tracer = o.tracer;
   s.accel = o.accel;
   s.packetWidth = o.packet;
+  s.scale = o.scale;
+  s.subsample = o.subsample;
+  if (!o.grid.empty()) {
+    s.subsample.enabled = true;
+    std::tie(s.subsample.gridWidth, s.subsample.gridHeight) = parseSize(o.grid, "--grid");
+  }
+  if ((o.gridOverlay || o.compareFull) && !s.subsample.enabled)
+    throw CLI::ValidationError("--grid-overlay/--compare-full", "need --grid WxH");
   if (auto error = s.validate()) throw CLI::ValidationError("settings", *error);
 
   auto pool = makeThreadPool(o.threads);
   Renderer renderer(scene);
   FrameBuffers out;
   FrameStats stats = renderWithProgress(renderer, request, out, *pool);
+  if (o.gridOverlay) grid::drawCellOutlines(out.grid, out.image.pixels.data(), out.image.width,
+                                            out.image.height);
   writePng(o.output, out.image);
   if (o.stats)
     std::cout << stats.toJson() << "\n";
   else
     std::cout << o.output << "\n";
+  if (o.compareFull) compareWithFull(renderer, request, out, stats, *pool);
   return 0;
+}
+
+void addSubsampleOptions(CLI::App& app, Options& o) {
+  SubsampleSettings& s = o.subsample;
+  app.add_option("--scale", o.scale, "Pixel size: trace every Nth pixel and show it as N x N")
+      ->check(CLI::IsMember({1, 2, 4}))
+      ->capture_default_str();
+  app.add_option("--grid", o.grid, "Adaptive subsampling with a base grid of WxH cells, e.g. 80x60");
+  app.add_option("--grid-depth", s.depth, "Splits allowed below a base cell")
+      ->check(CLI::Range(0, SubsampleSettings::kMaxGridDepth))
+      ->capture_default_str();
+  app.add_option("--fill", s.fill, "Uniform cells: exact (trace against their object) or interpolate")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, UniformFill>{
+          {"exact", UniformFill::Exact}, {"interpolate", UniformFill::Interpolate}}))
+      ->default_str("interpolate");
+  app.add_option("--edge", s.edge, "Cells mixed at the depth limit: trace or fill (from a corner)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, EdgeFill>{{"trace", EdgeFill::Trace}, {"fill", EdgeFill::Fill}}))
+      ->default_str("trace");
+  app.add_flag("--edge-corner-objects", s.edgeCornerObjectsOnly,
+               "Trace edge cells only against the objects seen at their corners");
+  app.add_option("--contrast", s.contrast,
+                 "Split cells whose corner colours differ by more than this (0: IDs only)")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  app.add_flag("--grid-overlay", o.gridOverlay, "Draw the grid's cells over the image");
+  app.add_flag("--compare-full", o.compareFull,
+               "Also render at full quality and print PSNR, SSIM, objects missed and speed-up");
 }
 
 }  // namespace
@@ -154,6 +223,7 @@ int main(int argc, char** argv) {
   app.add_option("--packet", o.packet, "Rays per SIMD packet: 1 (single rays), 4, 8 or 16")
       ->check(CLI::IsMember({1, 4, 8, 16}))
       ->capture_default_str();
+  addSubsampleOptions(app, o);
   try {
     app.parse(argc, argv);
     if (!std::isfinite(o.time)) throw CLI::ValidationError("--time", "must be a finite number");

@@ -3,6 +3,28 @@
 #include <nlohmann/json.hpp>
 
 namespace paprsek {
+namespace {
+
+nlohmann::ordered_json subsampleJson(const SubsampleStats& s) {
+  using grid::CellFill;
+  auto cells = [&](CellFill f) { return s.cellsByFill[size_t(f)]; };
+  return {
+      {"samples", s.samples},
+      {"pixels", {{"traced", s.pixelsTraced}, {"interpolated", s.pixelsInterpolated}}},
+      {"cells",
+       {{"interpolated", cells(CellFill::Interpolate)},
+        {"textured", cells(CellFill::Textured)},
+        {"traced", cells(CellFill::Traced)},
+        {"corner_filled", cells(CellFill::Corner)},
+        {"exact", s.exactCells},
+        {"edge", s.edgeCells}}},
+      {"strayed_pixels", s.strayedPixels},
+      {"deepest_level", s.deepestLevel},
+      {"time_ms", {{"samples", s.sampleMs}, {"split", s.splitMs}, {"fill", s.fillMs}}},
+  };
+}
+
+}  // namespace
 
 std::string FrameStats::toJson() const {
   nlohmann::ordered_json j = {
@@ -18,6 +40,7 @@ std::string FrameStats::toJson() const {
       {"intersection_tests", counters.intersectionTests},
       {"time_ms", {{"precompute", precomputeMs}, {"trace", traceMs}, {"total", totalMs}}},
   };
+  if (subsample) j["subsample"] = subsampleJson(*subsample);
   return j.dump(2);
 }
 

@@ -13,6 +13,7 @@
 #include "render/core/tile.h"
 #include "render/core/world.h"
 #include "render/fast/fast_scene.h"
+#include "render/subsample/subsampler.h"
 
 namespace paprsek {
 
@@ -27,6 +28,12 @@ class Renderer {
   FrameStats render(const FrameRequest& request, FrameBuffers& out, ThreadPool& pool,
                     const CancelToken* cancel = nullptr, std::atomic<size_t>* tilesDone = nullptr);
 
+  /// The object each pixel's central primary ray hits first (-1: none), at
+  /// the traced size (width / scale x height / scale), row by row.
+  std::vector<int32_t> objectIds(const FrameRequest& request, ThreadPool& pool);
+  /// The subsampler of the last subsampled frame (its samples' objects).
+  const Subsampler& subsampler() const { return subsampler_; }
+
   static size_t tileCount(int width, int height) { return paprsek::tileCount(width, height); }
   const Scene& scene() const { return *scene_; }
 
@@ -34,11 +41,19 @@ class Renderer {
   /// Brings the per-frame scene forms up to `time` (thesis 3.1.1: what is
   /// constant during a frame is prepared once, and again only when it changes).
   void prepare(double time, const RenderSettings& settings);
+  void renderTiles(const FrameRequest& request, Image8& image, ThreadPool& pool,
+                   const CancelToken* cancel, std::atomic<size_t>* tilesDone, FrameStats& stats);
+  void renderSubsampled(const FrameRequest& request, Image8& image, grid::GridFrame& grid,
+                        ThreadPool& pool, const CancelToken* cancel, FrameStats& stats);
 
   std::shared_ptr<const Scene> scene_;
   std::optional<World> world_;
   std::optional<FastScene> fast_;
   std::vector<TraceCounters> tileCounters_;  // reused: one slot per tile
+  Subsampler subsampler_;                    // its scratch memory, reused
 };
+
+/// Shows each traced pixel as a scale x scale block of a width x height image.
+void upscale(const Image8& traced, int scale, int width, int height, Image8& out);
 
 }  // namespace paprsek

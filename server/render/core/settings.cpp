@@ -20,6 +20,18 @@ std::optional<std::string> RenderSettings::validate() const {
   if (auto e = outOfRange("samples per axis", samplesPerAxis, 1, kMaxSamplesPerAxis)) return e;
   if (packetWidth != 1 && packetWidth != 4 && packetWidth != 8 && packetWidth != 16)
     return "packet width: expected 1, 4, 8 or 16, got " + std::to_string(packetWidth);
+  if (scale != 1 && scale != 2 && scale != 4)
+    return "scale: expected 1, 2 or 4, got " + std::to_string(scale);
+  if (auto e = subsample.validate()) return "subsampling " + *e;
+  return std::nullopt;
+}
+
+std::optional<std::string> SubsampleSettings::validate() const {
+  if (auto e = outOfRange("grid width", gridWidth, 1, kMaxGridDimension)) return e;
+  if (auto e = outOfRange("grid height", gridHeight, 1, kMaxGridDimension)) return e;
+  if (auto e = outOfRange("grid depth", depth, 0, kMaxGridDepth)) return e;
+  if (!(contrast >= 0 && contrast <= 1))
+    return "contrast: expected 0..1, got " + std::to_string(contrast);
   return std::nullopt;
 }
 

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "render/core/subsample_settings.h"
+
 namespace paprsek {
 
 /// Which tracer renders: the straightforward reference (thesis chapter 2,
@@ -17,6 +19,7 @@ struct RenderSettings {
   static constexpr int kMaxDimension = 8192;
   static constexpr int kMaxDepth = 16;
   static constexpr int kMaxSamplesPerAxis = 8;
+  static constexpr int kMaxScale = 4;
 
   int width = 640;
   int height = 480;
@@ -34,6 +37,11 @@ struct RenderSettings {
   // with a BVH and shadow volumes it costs more tests than it saves.
   bool shadowCache = false;
   bool shadowVolumes = true;  // skip occluders that cannot lie between light and point (3.1.5)
+
+  // The thesis's "pixel size": trace a (width / scale) x (height / scale)
+  // image and show each traced pixel as a scale x scale block.
+  int scale = 1;  // 1, 2 or 4
+  SubsampleSettings subsample;  // adaptive subsampling (3.2.1), off by default
 
   /// Nothing when the settings are usable, else what is wrong with which field.
   std::optional<std::string> validate() const;

@@ -37,7 +37,7 @@ Color shadeLocal(const World& world, const Ray& ray, const Hit& hit, const Rende
 
 Color traceRay(const World& world, const Ray& ray, int depth, RayKind kind,
                const RenderSettings& settings, TraceCounters& counters) {
-  return detail::traceRayWith(world, world, ray, depth, kind, settings, counters);
+  return detail::traceQueriesWith(world, world, ray, depth, kind, settings, counters);
 }
 
 }  // namespace paprsek

@@ -84,6 +84,9 @@ class FastScene {
   void shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool texturesOn,
                        SurfacePacket<N>& out) const;
 
+  /// The scene object a primitive belongs to.
+  uint32_t objectOf(int32_t prim) const;
+
   size_t primitiveCount() const;
   const FastOptions& options() const;
   double buildMs() const;

@@ -1,25 +1,11 @@
 #include "render/fast/fast_tracer.h"
 
 #include "render/core/tracer_impl.h"
+#include "render/fast/fast_queries.h"
 #include "render/fast/packet_shader.h"
 
 namespace paprsek {
 namespace {
-
-/// FastScene behind the scalar tracer's query interface.
-struct FastQueries {
-  const FastScene& scene;
-
-  std::optional<Hit> intersect(const Ray& r, float tMin, float tMax, TraceCounters& c) const {
-    PrimHit h;
-    h.t = tMax;
-    if (!scene.intersect(r, tMin, h, c)) return std::nullopt;
-    return scene.surface(r, h, tMin);
-  }
-  bool occluded(const Ray& r, float tMin, float tMax, TraceCounters& c) const {
-    return scene.occluded(r, tMin, tMax, c);
-  }
-};
 
 /// Packet footprints on the image: 4x4, 4x2 or 2x2 pixels.
 constexpr int blockWidth(int n) { return n >= 8 ? 4 : 2; }

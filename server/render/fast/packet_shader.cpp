@@ -47,22 +47,32 @@ ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active,
   where(!hit, color.r) = bg.x;
   where(!hit, color.g) = bg.y;
   where(!hit, color.b) = bg.z;
-  if (stdx::none_of(hit)) return color;
+  if (stdx::none_of(hit)) {
+    if (record_) recordHits(r, active, hit);
+    return color;
+  }
 
   Surface s{};  // lanes without a hit stay zero
-  gather(r, hit, s);
-  ColorPacket<N> local = shadeLocal(r, hit, s);
+  SurfacePacket<N> sp;
+  gather(r, hit, s, sp);
+  if (record_) recordHits(r, active, hit);
+  const LocalLight local = shadeLocal(r, hit, s);
   const vfloat<N> keep = 1.0f - s.kr - s.kt;
-  where(hit, color.r) = local.r * keep;
-  where(hit, color.g) = local.g * keep;
-  where(hit, color.b) = local.b * keep;
-  if (depth < settings_.maxDepth) addBounces(r, hit, s, depth, color);
+  where(hit, color.r) = (s.cr * local.diffuse.r + local.specular.r) * keep;
+  where(hit, color.g) = (s.cg * local.diffuse.g + local.specular.g) * keep;
+  where(hit, color.b) = (s.cb * local.diffuse.b + local.specular.b) * keep;
+  ColorPacket<N> bounced;
+  if (depth < settings_.maxDepth) addBounces(r, hit, s, depth, bounced);
+  where(hit, color.r) = color.r + bounced.r;
+  where(hit, color.g) = color.g + bounced.g;
+  where(hit, color.b) = color.b + bounced.b;
+  if (record_ && depth == 0) recordSplit(hit, sp, local, keep, bounced);
   return color;
 }
 
 template <int N>
-void PacketShader<N>::gather(const RayPacket<N>& r, vmask<N> hit, Surface& s) const {
-  SurfacePacket<N> sp;
+void PacketShader<N>::gather(const RayPacket<N>& r, vmask<N> hit, Surface& s,
+                             SurfacePacket<N>& sp) const {
   scene_.shadingSurfaces(r, hit, settings_.textures, sp);
   s.px = r.ox + r.dx * r.tMax, s.py = r.oy + r.dy * r.tMax, s.pz = r.oz + r.dz * r.tMax;
   // Face the normal towards the ray (the reference's facingNormal).
@@ -105,11 +115,14 @@ void PacketShader<N>::gather(const RayPacket<N>& r, vmask<N> hit, Surface& s) co
 }
 
 template <int N>
-ColorPacket<N> PacketShader<N>::shadeLocal(const RayPacket<N>& r, vmask<N> hit,
-                                           const Surface& s) const {
+typename PacketShader<N>::LocalLight PacketShader<N>::shadeLocal(const RayPacket<N>& r,
+                                                                 vmask<N> hit,
+                                                                 const Surface& s) const {
   const Color amb = world_.scene().ambient;
-  ColorPacket<N> c;
-  c.r = amb.x * s.cr * s.ka, c.g = amb.y * s.cg * s.ka, c.b = amb.z * s.cb * s.ka;
+  LocalLight out;
+  ColorPacket<N>& c = out.diffuse;
+  ColorPacket<N>& h = out.specular;
+  c.r = amb.x * s.ka, c.g = amb.y * s.ka, c.b = amb.z * s.ka;
   for (size_t li = 0; li < world_.lights().size(); ++li) {
     const LightAt& light = world_.lights()[li];
     vfloat<N> lx = light.position.x - s.px, ly = light.position.y - s.py,
@@ -130,22 +143,57 @@ ColorPacket<N> PacketShader<N>::shadeLocal(const RayPacket<N>& r, vmask<N> hit,
       lit = lit && !scene_.occluded(shadow, lit, counters_, hints);
       if (stdx::none_of(lit)) continue;
     }
+    if (record_) recordLit(li, lit);
     const Color rad = light.radiance;
     const vfloat<N> diffuse = s.kd * nl;
-    where(lit, c.r) = c.r + rad.x * s.cr * diffuse;
-    where(lit, c.g) = c.g + rad.y * s.cg * diffuse;
-    where(lit, c.b) = c.b + rad.z * s.cb * diffuse;
+    where(lit, c.r) = c.r + rad.x * diffuse;
+    where(lit, c.g) = c.g + rad.y * diffuse;
+    where(lit, c.b) = c.b + rad.z * diffuse;
     // R = reflect(-l, n) = 2 (n.l) n - l; highlight (R.V)^shininess with V = -d.
     const vfloat<N> rv = -((2.0f * nl * s.nx - lx) * r.dx + (2.0f * nl * s.ny - ly) * r.dy +
                            (2.0f * nl * s.nz - lz) * r.dz);
     const vmask<N> shiny = lit && s.ks > 0 && rv > 0;
     if (stdx::none_of(shiny)) continue;
     const vfloat<N> spec = s.ks * powPositive<N>(rv, s.shininess);
-    where(shiny, c.r) = c.r + rad.x * s.sr * spec;
-    where(shiny, c.g) = c.g + rad.y * s.sg * spec;
-    where(shiny, c.b) = c.b + rad.z * s.sb * spec;
+    where(shiny, h.r) = h.r + rad.x * s.sr * spec;
+    where(shiny, h.g) = h.g + rad.y * s.sg * spec;
+    where(shiny, h.b) = h.b + rad.z * s.sb * spec;
   }
-  return c;
+  return out;
+}
+
+template <int N>
+void PacketShader<N>::recordHits(const RayPacket<N>& r, vmask<N> active, vmask<N> hit) const {
+  for (int lane = 0; lane < N; ++lane)
+    if (active[lane] && record_->paths[lane])
+      record_->paths[lane]->hit(hit[lane] ? scene_.objectOf(r.prim[lane]) + 1 : kMissCode);
+}
+
+template <int N>
+void PacketShader<N>::recordLit(size_t light, vmask<N> lit) const {
+  for (int lane = 0; lane < N; ++lane)
+    if (lit[lane] && record_->paths[lane]) record_->paths[lane]->reached(light);
+}
+
+template <int N>
+void PacketShader<N>::recordSplit(vmask<N> hit, const SurfacePacket<N>& sp,
+                                  const LocalLight& local, const vfloat<N>& keep,
+                                  const ColorPacket<N>& bounced) const {
+  for (int lane = 0; lane < N; ++lane) {
+    grid::Sample* sample = record_->samples[lane];
+    if (!sample || !hit[lane]) continue;
+    const Material& m = world_.material(uint32_t(sp.material[lane]));
+    sample->texture = settings_.textures ? record_->textures->id(m) : -1;
+    if (sample->texture < 0) continue;
+    const float k = keep[lane];
+    sample->u = sp.u[lane] * m.textureScale.x + m.textureOffset.x;
+    sample->v = sp.v[lane] * m.textureScale.y + m.textureOffset.y;
+    sample->modulate = {local.diffuse.r[lane] * k, local.diffuse.g[lane] * k,
+                        local.diffuse.b[lane] * k};
+    sample->add = {local.specular.r[lane] * k + bounced.r[lane],
+                   local.specular.g[lane] * k + bounced.g[lane],
+                   local.specular.b[lane] * k + bounced.b[lane]};
+  }
 }
 
 template <int N>

@@ -7,6 +7,7 @@
 
 #include "render/core/tracer.h"
 #include "render/fast/fast_scene.h"
+#include "render/fast/packet_record.h"
 #include "render/simd/math.h"
 
 namespace paprsek {
@@ -36,6 +37,10 @@ class PacketShader {
   /// Colours seen along the active lanes' rays after `depth` bounces.
   ColorPacket<N> trace(const RayPacket<N>& rays, vmask<N> active, int depth, RayKind kind) const;
 
+  /// Records what the lanes see from now on (the adaptive grid's samples);
+  /// null stops recording.
+  void record(const PacketRecord<N>* record) { record_ = record; }
+
  private:
   /// What shading needs at each lane's hit, gathered from the scene.
   struct Surface {
@@ -47,8 +52,17 @@ class PacketShader {
     vmask<N> entering;  // the ray enters the surface's solid
   };
 
-  void gather(const RayPacket<N>& r, vmask<N> hit, Surface& s) const;
-  ColorPacket<N> shadeLocal(const RayPacket<N>& r, vmask<N> hit, const Surface& s) const;
+  /// The local Phong terms, split so that local = surface * diffuse + specular.
+  struct LocalLight {
+    ColorPacket<N> diffuse, specular;
+  };
+
+  void gather(const RayPacket<N>& r, vmask<N> hit, Surface& s, SurfacePacket<N>& sp) const;
+  LocalLight shadeLocal(const RayPacket<N>& r, vmask<N> hit, const Surface& s) const;
+  void recordHits(const RayPacket<N>& r, vmask<N> active, vmask<N> hit) const;
+  void recordLit(size_t light, vmask<N> lit) const;
+  void recordSplit(vmask<N> hit, const SurfacePacket<N>& sp, const LocalLight& local,
+                   const vfloat<N>& keep, const ColorPacket<N>& bounced) const;
   void addBounces(const RayPacket<N>& r, vmask<N> hit, const Surface& s, int depth,
                   ColorPacket<N>& color) const;
 
@@ -59,6 +73,7 @@ class PacketShader {
   /// The shadow cache: per light, the primitive that last blocked one of
   /// its shadow rays in this tile.
   mutable boost::container::small_vector<int32_t, 8> lastBlocker_;
+  const PacketRecord<N>* record_ = nullptr;
 };
 
 }  // namespace paprsek

@@ -1,0 +1,226 @@
+#include "grid/grid_codec.h"
+
+#include <zstd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "grid/canonical_order.h"
+#include "grid/validate.h"
+
+namespace paprsek::grid {
+namespace {
+
+constexpr uint8_t kMagic[4] = {'P', 'G', 'R', 'D'};
+constexpr uint8_t kVersion = 1;
+constexpr float kFixedScale = 4096.0f;
+
+constexpr float kCoordinateScale = 65536.0f;
+int32_t coordinateToFixed(float t) {
+  return int32_t(std::lround(std::clamp(t, -16383.0f, 16383.0f) * kCoordinateScale));
+}
+
+uint16_t toFixed(float c) { return uint16_t(std::lround(quantizeChannel(c) * kFixedScale)); }
+float fromFixed(uint16_t v) { return float(v) / kFixedScale; }
+
+class Writer {
+ public:
+  void u8(uint8_t v) { out_.push_back(v); }
+  void u16(uint16_t v) { u8(uint8_t(v)), u8(uint8_t(v >> 8)); }
+  void u32(uint32_t v) { u16(uint16_t(v)), u16(uint16_t(v >> 16)); }
+  void varint(uint32_t v) {
+    for (; v >= 0x80; v >>= 7) u8(uint8_t(v | 0x80));
+    u8(uint8_t(v));
+  }
+  void signedDelta(int32_t d) { varint(uint32_t(d << 1) ^ uint32_t(d >> 31)); }  // zigzag
+  void bytes(const std::vector<uint8_t>& b) { out_.insert(out_.end(), b.begin(), b.end()); }
+  std::vector<uint8_t>& data() { return out_; }
+
+ private:
+  std::vector<uint8_t> out_;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::span<const uint8_t> in) : in_(in) {}
+  uint8_t u8() {
+    need(1, "a byte");
+    return in_[at_++];
+  }
+  uint16_t u16() { return uint16_t(u8() | u8() << 8); }
+  uint32_t u32() { return uint32_t(u16()) | uint32_t(u16()) << 16; }
+  uint32_t varint() {
+    uint32_t v = 0;
+    for (int shift = 0; shift < 35; shift += 7) {
+      const uint8_t b = u8();
+      v |= uint32_t(b & 0x7f) << shift;
+      if (!(b & 0x80)) return v;
+    }
+    throw GridCodecError("grid: a variable-length number is too long");
+  }
+  int32_t signedDelta() {
+    const uint32_t v = varint();
+    return int32_t(v >> 1) ^ -int32_t(v & 1);
+  }
+  void bytes(size_t n, std::vector<uint8_t>& out) {
+    need(n, std::to_string(n) + " pixel bytes");
+    out.assign(in_.begin() + ptrdiff_t(at_), in_.begin() + ptrdiff_t(at_ + n));
+    at_ += n;
+  }
+  size_t left() const { return in_.size() - at_; }
+
+ private:
+  void need(size_t n, const std::string& what) const {
+    if (in_.size() - at_ < n)
+      throw GridCodecError("grid: truncated at byte " + std::to_string(at_) + ", expected " + what);
+  }
+  std::span<const uint8_t> in_;
+  size_t at_ = 0;
+};
+
+void writeColors(Writer& w, const std::vector<Sample>& samples, Rgb Sample::*field, bool textured) {
+  uint16_t prev[3] = {0, 0, 0};
+  for (const Sample& s : samples) {
+    if (textured && s.texture < 0) continue;
+    const Rgb& c = s.*field;
+    const uint16_t v[3] = {toFixed(c.r), toFixed(c.g), toFixed(c.b)};
+    for (int k = 0; k < 3; ++k) w.signedDelta(int32_t(v[k]) - prev[k]), prev[k] = v[k];
+  }
+}
+
+void readColors(Reader& r, std::vector<Sample>& samples, Rgb Sample::*field, bool textured) {
+  int32_t prev[3] = {0, 0, 0};
+  for (Sample& s : samples) {
+    if (textured && s.texture < 0) continue;
+    float* out[3] = {&(s.*field).r, &(s.*field).g, &(s.*field).b};
+    for (int k = 0; k < 3; ++k) {
+      prev[k] += r.signedDelta();
+      if (prev[k] < 0 || prev[k] > 0xffff) throw GridCodecError("grid: a colour is out of range");
+      *out[k] = fromFixed(uint16_t(prev[k]));
+    }
+  }
+}
+
+std::vector<uint8_t> compress(const std::vector<uint8_t>& raw) {
+  std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
+  const size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), 3);
+  if (ZSTD_isError(n)) throw GridCodecError(std::string("grid: zstd: ") + ZSTD_getErrorName(n));
+  out.resize(n);
+  return out;
+}
+
+std::vector<uint8_t> decompress(std::span<const uint8_t> in) {
+  const unsigned long long size = ZSTD_getFrameContentSize(in.data(), in.size());
+  if (size == ZSTD_CONTENTSIZE_ERROR) throw GridCodecError("grid: not a zstd frame");
+  if (size == ZSTD_CONTENTSIZE_UNKNOWN) throw GridCodecError("grid: zstd frame without a size");
+  if (size > kMaxDecodedGridBytes)
+    throw GridCodecError("grid: " + std::to_string(size) + " bytes decoded exceed the limit of " +
+                         std::to_string(kMaxDecodedGridBytes));
+  std::vector<uint8_t> out(size);
+  const size_t n = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
+  if (ZSTD_isError(n) || n != size)
+    throw GridCodecError(std::string("grid: zstd: ") +
+                         (ZSTD_isError(n) ? ZSTD_getErrorName(n) : "short frame"));
+  return out;
+}
+
+}  // namespace
+
+float quantizeChannel(float c) {
+  if (!(c > 0)) return 0;  // also NaN
+  return std::min(std::round(c * kFixedScale), 65535.0f) / kFixedScale;
+}
+
+Rgb quantize(Rgb c) { return {quantizeChannel(c.r), quantizeChannel(c.g), quantizeChannel(c.b)}; }
+
+float quantizeCoordinate(float t) {
+  if (!(t == t)) return 0;
+  return float(coordinateToFixed(t)) / kCoordinateScale;
+}
+
+std::vector<uint8_t> encodeGrid(const GridFrame& g) {
+  if (auto error = validate(g)) throw GridCodecError("grid: " + *error);
+  Writer w;
+  for (uint8_t b : kMagic) w.u8(b);
+  w.u8(kVersion);
+  w.u16(uint16_t(g.width)), w.u16(uint16_t(g.height)), w.u8(uint8_t(g.scale));
+  w.u16(uint16_t(g.baseWidth)), w.u16(uint16_t(g.baseHeight)), w.u8(uint8_t(g.depth));
+  w.u32(uint32_t(g.samples.size())), w.u32(uint32_t(g.cells.size()));
+  w.u32(uint32_t(g.tracedPixels.size()));
+  if (!hasCanonicalOrder(g)) throw GridCodecError("grid: samples are not in canonical order");
+  const std::vector<uint8_t> structure = encodeStructure(g);
+  w.u32(uint32_t(structure.size()));
+  w.bytes(structure);
+  writeColors(w, g.samples, &Sample::color, false);
+  std::vector<uint8_t> flags((g.samples.size() + 7) / 8, 0);
+  for (size_t i = 0; i < g.samples.size(); ++i)
+    if (g.samples[i].texture >= 0) flags[i / 8] |= uint8_t(1u << (i % 8));
+  w.bytes(flags);
+  int32_t u = 0, v = 0;  // coordinates delta-coded from textured sample to textured sample
+  for (const Sample& s : g.samples) {
+    if (s.texture < 0) continue;
+    w.varint(uint32_t(s.texture));
+    const int32_t nu = coordinateToFixed(s.u), nv = coordinateToFixed(s.v);
+    w.signedDelta(nu - u), w.signedDelta(nv - v);
+    u = nu, v = nv;
+  }
+  writeColors(w, g.samples, &Sample::modulate, true);
+  writeColors(w, g.samples, &Sample::add, true);
+  w.bytes(g.tracedPixels);
+  return compress(w.data());
+}
+
+GridFrame decodeGrid(std::span<const uint8_t> bytes) {
+  const std::vector<uint8_t> raw = decompress(bytes);
+  Reader r(raw);
+  for (uint8_t b : kMagic)
+    if (r.u8() != b) throw GridCodecError("grid: bad magic");
+  if (uint8_t v = r.u8(); v != kVersion)
+    throw GridCodecError("grid: version " + std::to_string(v) + ", expected " +
+                         std::to_string(kVersion));
+  GridFrame g;
+  g.width = r.u16(), g.height = r.u16(), g.scale = r.u8();
+  g.baseWidth = r.u16(), g.baseHeight = r.u16(), g.depth = r.u8();
+  const uint32_t samples = r.u32(), cells = r.u32(), traced = r.u32();
+  // Every count is bounded by the bytes left, so nothing below allocates
+  // more than the input can describe.
+  if (samples > r.left() || cells > r.left() * 8 || traced > r.left())
+    throw GridCodecError("grid: counts exceed the data");
+  if (g.baseWidth < 1 || g.baseHeight < 1 || g.depth > kMaxDepth ||
+      size_t(g.baseWidth) * size_t(g.baseHeight) > cells)
+    throw GridCodecError("grid: base grid " + std::to_string(g.baseWidth) + "x" +
+                         std::to_string(g.baseHeight) + " depth " + std::to_string(g.depth) +
+                         " does not fit " + std::to_string(cells) + " cells");
+  std::vector<uint8_t> structure;
+  r.bytes(r.u32(), structure);
+  const size_t made = decodeStructure(structure, g, cells);  // cells with canonical corners
+  if (made != samples || g.cells.size() != cells)
+    throw GridCodecError("grid: " + std::to_string(samples) + " samples and " +
+                         std::to_string(cells) + " cells announced, the structure makes " +
+                         std::to_string(made) + " and " + std::to_string(g.cells.size()));
+  g.samples.resize(samples);
+  readColors(r, g.samples, &Sample::color, false);
+  std::vector<uint8_t> flags;
+  r.bytes((samples + 7) / 8, flags);
+  int64_t u = 0, v = 0;
+  for (size_t i = 0; i < samples; ++i)
+    if (flags[i / 8] & (1u << (i % 8))) {
+      Sample& s = g.samples[i];
+      const uint32_t t = r.varint();
+      if (t > 0x7fffffff) throw GridCodecError("grid: texture index out of range");
+      u += r.signedDelta(), v += r.signedDelta();
+      if (std::abs(u) > 16383 * 65536ll || std::abs(v) > 16383 * 65536ll)
+        throw GridCodecError("grid: a texture coordinate is out of range");
+      s.texture = int32_t(t), s.u = float(u) / kCoordinateScale, s.v = float(v) / kCoordinateScale;
+    }
+  readColors(r, g.samples, &Sample::modulate, true);
+  readColors(r, g.samples, &Sample::add, true);
+  r.bytes(traced, g.tracedPixels);
+  if (r.left() != 0) throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
+  if (auto error = validate(g)) throw GridCodecError("grid: " + *error);
+  return g;
+}
+
+}  // namespace paprsek::grid

@@ -1,0 +1,39 @@
+#pragma once
+// The grid's compact wire form (docs/GRID.md, "Wire form"): the split
+// structure as bits, sample colours as 12.4 fixed point delta-coded in a
+// canonical order (so cells need not name their corners), textured
+// samples' texture, coordinates and lighting split, the traced cells'
+// pixels, all compressed with zstd. Encoding a grid whose colours are
+// already quantised (quantizeChannel) and decoding it gives the same grid.
+
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include "grid/grid_frame.h"
+
+namespace paprsek::grid {
+
+/// Colour channels travel as unsigned 12.4 fixed point: 1/4096 steps in
+/// [0, 16). The renderer stores sample colours quantised like this, so the
+/// grid it reconstructs itself is the one every receiver reconstructs.
+float quantizeChannel(float c);
+Rgb quantize(Rgb c);
+/// Texture coordinates travel as signed 16.16 fixed point, clamped to
+/// +-16383 (textures repeat long before that).
+float quantizeCoordinate(float t);
+
+/// Thrown on input that is not a well-formed grid; the message says what.
+class GridCodecError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr size_t kMaxDecodedGridBytes = size_t(256) << 20;
+
+std::vector<uint8_t> encodeGrid(const GridFrame& grid);
+/// Decodes and validates; throws GridCodecError naming what is wrong.
+GridFrame decodeGrid(std::span<const uint8_t> bytes);
+
+}  // namespace paprsek::grid

@@ -1,0 +1,37 @@
+#pragma once
+// Adaptive subsampling settings (thesis 3.2.1): a regular base grid whose
+// cells are split where their corner samples disagree, and what to do with
+// cells that stay uniform or stay mixed at the depth limit.
+
+#include <optional>
+#include <string>
+
+namespace paprsek {
+
+/// A uniform cell (all four corners agree): trace its pixels against the one
+/// object its corners saw (exact), or interpolate the corners bilinearly.
+enum class UniformFill { Exact, Interpolate };
+/// A cell still mixed at the depth limit: trace all its pixels, or fill it
+/// from one corner's sample.
+enum class EdgeFill { Trace, Fill };
+
+struct SubsampleSettings {
+  static constexpr int kMaxGridDimension = 2048;
+  static constexpr int kMaxGridDepth = 12;
+
+  bool enabled = false;
+  int gridWidth = 80;  // base grid cells across the image
+  int gridHeight = 60;
+  int depth = 8;  // splits allowed below a base cell (cells stop at one pixel anyway)
+  UniformFill fill = UniformFill::Interpolate;
+  EdgeFill edge = EdgeFill::Trace;
+  bool edgeCornerObjectsOnly = false;  // edge tracing against the corners' objects only
+  // Split a uniform cell when its corner colours differ by more than this
+  // (largest channel difference, display space); 0 compares IDs only.
+  float contrast = 0.1f;
+
+  std::optional<std::string> validate() const;
+  bool operator==(const SubsampleSettings&) const = default;
+};
+
+}  // namespace paprsek

@@ -1,0 +1,445 @@
+#include "render/subsample/subsampler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <type_traits>
+
+#include "grid/cell_geometry.h"
+#include "grid/grid_codec.h"
+#include "grid/reconstruct.h"
+#include "render/fast/fast_queries.h"
+#include "render/subsample/corner_objects.h"
+#include "render/subsample/packet_points.h"
+#include "render/subsample/sample_policies.h"
+
+namespace paprsek {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+constexpr size_t kSamplesPerTask = 64;  // four packets
+constexpr size_t kEdgePixelsPerTask = 64;
+constexpr size_t kCellsPerTask = 16;
+// Texture coordinates may jump inside a cell (a sphere's seam, a wrapped
+// tile); a cell whose corners' coordinates spread wider than this splits.
+constexpr float kMaxUvSpread = 0.5f;
+
+size_t taskCount(size_t items, size_t perTask) { return (items + perTask - 1) / perTask; }
+
+float spread(float a, float b, float c, float d) {
+  return std::max({a, b, c, d}) - std::min({a, b, c, d});
+}
+
+template <class Get>
+bool spreadsBeyond(const std::array<const grid::Sample*, 4>& s, float limit, Get&& get) {
+  auto channel = [&](auto pick) {
+    return spread(pick(get(*s[0])), pick(get(*s[1])), pick(get(*s[2])), pick(get(*s[3])));
+  };
+  return channel([](const grid::Rgb& c) { return c.r; }) > limit ||
+         channel([](const grid::Rgb& c) { return c.g; }) > limit ||
+         channel([](const grid::Rgb& c) { return c.b; }) > limit;
+}
+
+}  // namespace
+
+/// One frame's tracing state: the queries, the camera and the scene's
+/// texture numbering and key layout.
+template <class Queries>
+struct Subsampler::Frame {
+  Subsampler& self;
+  const Queries& queries;
+  const World& world;
+  const FrameRequest& request;
+  ThreadPool& pool;
+  TextureTable textures;
+  KeyLayout layout;
+
+  Frame(Subsampler& s, const Queries& q, const World& w, const FrameRequest& r, ThreadPool& p)
+      : self(s),
+        queries(q),
+        world(w),
+        request(r),
+        pool(p),
+        textures(w.scene()),
+        layout(w.objectCount(), w.lights().size()) {}
+
+  const RenderSettings& settings() const { return request.settings; }
+
+  void traceSample(uint32_t index, TraceCounters& counters) {
+    grid::GridFrame& g = *self.grid_;
+    auto [lx, ly] = self.positions_[index];
+    const float x = grid::latticeToImage(lx, g.latticeWidth(), g.width);
+    const float y = grid::latticeToImage(ly, g.latticeHeight(), g.height);
+    const Ray ray = request.camera.ray(x, y, g.width, g.height);
+    grid::Sample& sample = self.samples_[index] = {};
+    self.paths_[index] = {};
+    detail::RecordingPolicy<Queries> policy{{queries},          world, textures, settings(),
+                                            self.paths_[index], sample};
+    Color c = detail::traceRayWith(policy, world, ray, 0, RayKind::Primary, settings(), counters);
+    sample.color = detail::toRgb(c);
+    finishSample(index);
+  }
+
+  /// Quantised as the grid travels (grid_codec.h), so that every
+  /// reconstruction of this grid, here or at a receiver, is the same.
+  void finishSample(uint32_t index) {
+    grid::Sample& s = self.samples_[index];
+    s.color = grid::quantize(s.color);
+    s.modulate = grid::quantize(s.modulate);
+    s.add = grid::quantize(s.add);
+    s.u = grid::quantizeCoordinate(s.u), s.v = grid::quantizeCoordinate(s.v);
+    self.keys_[index] = layout.key(self.paths_[index]);
+  }
+
+  static constexpr bool kPackets = std::is_same_v<Queries, FastQueries>;
+
+  /// Up to kPointLanes pending samples from `first`, as one packet.
+  void traceSamplePacket(const uint32_t* first, int count, TraceCounters& counters) {
+    grid::GridFrame& g = *self.grid_;
+    float xs[kPointLanes], ys[kPointLanes];
+    Color colors[kPointLanes];
+    PacketRecord<kPointLanes> record;
+    record.textures = &textures;
+    for (int i = 0; i < count; ++i) {
+      auto [lx, ly] = self.positions_[first[i]];
+      xs[i] = grid::latticeToImage(lx, g.latticeWidth(), g.width);
+      ys[i] = grid::latticeToImage(ly, g.latticeHeight(), g.height);
+      record.paths[i] = &(self.paths_[first[i]] = {});
+      record.samples[i] = &(self.samples_[first[i]] = {});
+    }
+    tracePointPacket(queries.scene, world, request, xs, ys, count, colors, &record, counters);
+    for (int i = 0; i < count; ++i) {
+      self.samples_[first[i]].color = detail::toRgb(colors[i]);
+      finishSample(first[i]);
+    }
+  }
+
+  void tracePending() {
+    const std::vector<uint32_t>& pending = self.pending_;
+    const size_t tasks = taskCount(pending.size(), kSamplesPerTask);
+    self.chunkCounters_.assign(tasks, TraceCounters{});
+    pool.parallelFor(tasks, [&](size_t t) {
+      const size_t end = std::min(pending.size(), (t + 1) * kSamplesPerTask);
+      for (size_t i = t * kSamplesPerTask; i < end;) {
+        if constexpr (kPackets) {
+          const int n = int(std::min<size_t>(kPointLanes, end - i));
+          traceSamplePacket(&pending[i], n, self.chunkCounters_[t]);
+          i += size_t(n);
+        } else {
+          traceSample(pending[i++], self.chunkCounters_[t]);
+        }
+      }
+    });
+    for (const TraceCounters& c : self.chunkCounters_) total += c;
+    self.pending_.clear();
+  }
+
+  /// Edge cells traced in full go through the packet shader together,
+  /// pixel lists of neighbouring cells side by side.
+  bool packetEdges() const {
+    const RenderSettings& s = settings();
+    return kPackets && s.samplesPerAxis == 1 && !s.subsample.edgeCornerObjectsOnly;
+  }
+
+  void traceEdgePixels(Image8& image) {
+    if constexpr (kPackets) {
+      std::vector<uint32_t>& pixels = self.edgePixels_;
+      pixels.clear();
+      const std::vector<grid::Cell>& cells = self.grid_->cells;
+      for (size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i].fill != grid::CellFill::Traced || !self.leafEdge_[i]) continue;
+        const grid::CellBox box = grid::cellBox(*self.grid_, cells[i]);
+        for (int y = box.rows.begin; y < box.rows.end; ++y)
+          for (int x = box.columns.begin; x < box.columns.end; ++x)
+            pixels.push_back(uint32_t(y) * uint32_t(image.width) + uint32_t(x));
+      }
+      const size_t tasks = taskCount(pixels.size(), kEdgePixelsPerTask);
+      std::vector<TraceCounters>& taskCounters = self.chunkCounters_;
+      taskCounters.assign(tasks, TraceCounters{});
+      pool.parallelFor(tasks, [&](size_t t) {
+        const size_t end = std::min(pixels.size(), (t + 1) * kEdgePixelsPerTask);
+        for (size_t i = t * kEdgePixelsPerTask; i < end; i += kPointLanes) {
+          const int n = int(std::min<size_t>(kPointLanes, end - i));
+          float xs[kPointLanes], ys[kPointLanes];
+          Color colors[kPointLanes];
+          for (int k = 0; k < n; ++k) {
+            xs[k] = float(pixels[i + size_t(k)] % uint32_t(image.width)) + 0.5f;
+            ys[k] = float(pixels[i + size_t(k)] / uint32_t(image.width)) + 0.5f;
+          }
+          tracePointPacket(queries.scene, world, request, xs, ys, n, colors, nullptr,
+                           taskCounters[t]);
+          for (int k = 0; k < n; ++k)
+            storeColor(&image.pixels[size_t(pixels[i + size_t(k)]) * 3], colors[k]);
+        }
+      });
+      for (const TraceCounters& c : taskCounters) total += c;
+    }
+  }
+
+  std::vector<uint32_t> cornerObjects(const grid::Cell& cell) const {
+    std::vector<uint32_t> objects;
+    for (uint32_t corner : cell.corners) {
+      const SamplePath& p = self.paths_[corner];
+      for (int i = 0; i < p.count; ++i)
+        if (uint32_t code = p.nodes[size_t(i)].object; code != kMissCode)
+          objects.push_back(code - 1);
+    }
+    std::sort(objects.begin(), objects.end());
+    objects.erase(std::unique(objects.begin(), objects.end()), objects.end());
+    return objects;
+  }
+
+  /// A uniform cell's pixel against its corners' path; a pixel whose rays
+  /// leave that path (an object fell between the samples) is traced fully.
+  Color tracePixelPinned(int x, int y, const SamplePath& path, TraceCounters& c, size_t& strays) {
+    const RenderSettings& s = settings();
+    bool strayed = false;
+    Color color = detail::averageOverPixel(request.camera, s, x, y, [&](const Ray& ray) {
+      detail::PinnedPolicy pinned{world, path};
+      Color k = detail::traceRayWith(pinned, world, ray, 0, RayKind::Primary, s, c);
+      strayed |= !pinned.followedPath();
+      return k;
+    });
+    if (!strayed) return color;
+    ++strays;
+    return detail::renderPixelWith(queries, world, request.camera, s, x, y, c);
+  }
+
+  void fillTraced(size_t cellIndex, Image8& image, TraceCounters& c, size_t& strays) {
+    const grid::Cell& cell = self.grid_->cells[cellIndex];
+    const grid::CellBox box = grid::cellBox(*self.grid_, cell);
+    auto each = [&](auto&& pixel) {
+      for (int y = box.rows.begin; y < box.rows.end; ++y)
+        for (int x = box.columns.begin; x < box.columns.end; ++x)
+          storeColor(image.at(x, y), pixel(x, y));
+    };
+    const RenderSettings& s = settings();
+    if (self.leafEdge_[cellIndex] && packetEdges()) return;  // traced by traceEdgePixels
+    if (!self.leafEdge_[cellIndex]) {
+      const SamplePath& path = self.paths_[cell.corners[grid::kTopLeft]];
+      each([&](int x, int y) { return tracePixelPinned(x, y, path, c, strays); });
+    } else if (s.subsample.edgeCornerObjectsOnly) {
+      const CornerObjects<Queries> q{queries, world, cornerObjects(cell)};
+      each([&](int x, int y) {
+        return detail::renderPixelWith(q, world, request.camera, s, x, y, c);
+      });
+    } else {
+      each([&](int x, int y) {
+        return detail::renderPixelWith(queries, world, request.camera, s, x, y, c);
+      });
+    }
+  }
+
+  void fill(Image8& image) {
+    const std::vector<grid::Cell>& cells = self.grid_->cells;
+    const size_t tasks = taskCount(cells.size(), kCellsPerTask);
+    self.chunkCounters_.assign(tasks, TraceCounters{});
+    self.chunkStrays_.assign(tasks, 0);
+    pool.parallelFor(tasks, [&](size_t t) {
+      const size_t end = std::min(cells.size(), (t + 1) * kCellsPerTask);
+      for (size_t i = t * kCellsPerTask; i < end; ++i) {
+        if (cells[i].fill == grid::CellFill::Traced)
+          fillTraced(i, image, self.chunkCounters_[t], self.chunkStrays_[t]);
+        else
+          grid::reconstructCell(*self.grid_, cells[i], &textures, image.pixels.data());
+      }
+    });
+    for (const TraceCounters& c : self.chunkCounters_) total += c;
+    for (size_t s : self.chunkStrays_) totalStrays += s;
+    if (packetEdges()) traceEdgePixels(image);
+  }
+
+  TraceCounters total;
+  size_t totalStrays = 0;
+};
+
+void Subsampler::start(const FrameRequest& request, grid::GridFrame& g) {
+  settings_ = &request.settings;
+  grid_ = &g;
+  const RenderSettings& s = request.settings;
+  g.width = s.width, g.height = s.height, g.scale = 1;
+  g.baseWidth = s.subsample.gridWidth, g.baseHeight = s.subsample.gridHeight;
+  g.depth = s.subsample.depth;
+  g.samples.clear(), g.cells.clear(), g.tracedPixels.clear();
+  // Sized like the last frame (or a few samples per base corner at first),
+  // so that a steady stream of frames allocates nothing.
+  const size_t baseSamples = size_t(g.baseWidth + 1) * size_t(g.baseHeight + 1);
+  const size_t expected = 4 * baseSamples;
+  nodes_.clear(), active_.clear(), nextActive_.clear(), pending_.clear(), leafEdge_.clear();
+  nodes_.reserve(2 * expected), pending_.reserve(expected), leafEdge_.reserve(expected);
+  sampleCount_ = 0;
+
+  const uint32_t span = g.cellSpan(0), bw = uint32_t(g.baseWidth), bh = uint32_t(g.baseHeight);
+  for (uint32_t j = 0; j <= bh; ++j)
+    for (uint32_t i = 0; i <= bw; ++i) addSample(i * span, j * span);
+  for (uint32_t j = 0; j < bh; ++j)
+    for (uint32_t i = 0; i < bw; ++i) {
+      const uint32_t tl = j * (bw + 1) + i, bl = tl + bw + 1;
+      active_.push_back(uint32_t(nodes_.size()));
+      nodes_.push_back({i * span,
+                        j * span,
+                        0,
+                        false,
+                        grid::CellFill::Interpolate,
+                        {tl, tl + 1, bl, bl + 1},
+                        -1});
+    }
+}
+
+uint32_t Subsampler::addSample(uint32_t x, uint32_t y) {
+  // The per-sample arrays only grow (and are filled by the tracing tasks),
+  // so making a sample writes nothing but its position.
+  const uint32_t index = uint32_t(sampleCount_++);
+  if (index == positions_.size()) {
+    const size_t size = 2 * positions_.size() + 4096;
+    positions_.resize(size), samples_.resize(size), paths_.resize(size), keys_.resize(size);
+  }
+  positions_[index] = {x, y};
+  pending_.push_back(index);
+  return index;
+}
+
+uint32_t Subsampler::sampleAt(uint32_t x, uint32_t y) {
+  return shared_.findOrAdd(x, y, [&] { return addSample(x, y); });
+}
+
+bool Subsampler::uniform(const Node& n) const {
+  const auto& c = n.corners;
+  for (int k = 1; k < 4; ++k)
+    if (!agree(keys_[c[0]], paths_[c[0]], keys_[c[size_t(k)]], paths_[c[size_t(k)]])) return false;
+  const std::vector<grid::Sample>& s = samples_;
+  const std::array<const grid::Sample*, 4> q{&s[c[0]], &s[c[1]], &s[c[2]], &s[c[3]]};
+  const bool textured = q[0]->texture >= 0;
+  if (textured && (spread(q[0]->u, q[1]->u, q[2]->u, q[3]->u) > kMaxUvSpread ||
+                   spread(q[0]->v, q[1]->v, q[2]->v, q[3]->v) > kMaxUvSpread))
+    return false;
+  const float contrast = settings_->subsample.contrast;
+  if (contrast <= 0) return true;
+  if (!textured) return !spreadsBeyond(q, contrast, [](const grid::Sample& x) { return x.color; });
+  return !spreadsBeyond(q, contrast, [](const grid::Sample& x) { return x.modulate; }) &&
+         !spreadsBeyond(q, contrast, [](const grid::Sample& x) { return x.add; });
+}
+
+bool Subsampler::canSplit(const Node& n) const {
+  if (n.level >= grid_->depth) return false;
+  const grid::CellBox b = grid::cellBox(*grid_, n.x, n.y, n.level);
+  return b.x1 - b.x0 > 1 || b.y1 - b.y0 > 1;  // cells stop at about one pixel
+}
+
+void Subsampler::split(uint32_t index) {
+  const Node n = nodes_[index];
+  const uint32_t h = grid_->cellSpan(n.level + 1);
+  const auto [tl, tr, bl, br] = n.corners;
+  const uint32_t top = sampleAt(n.x + h, n.y), left = sampleAt(n.x, n.y + h);
+  const uint32_t mid = addSample(n.x + h, n.y + h), right = sampleAt(n.x + 2 * h, n.y + h);
+  const uint32_t bottom = sampleAt(n.x + h, n.y + 2 * h);
+  const uint8_t level = uint8_t(n.level + 1);
+  nodes_[index].firstChild = int32_t(nodes_.size());
+  const std::array<Node, 4> children{{
+      {n.x, n.y, level, false, grid::CellFill::Interpolate, {tl, top, left, mid}, -1},
+      {n.x + h, n.y, level, false, grid::CellFill::Interpolate, {top, tr, mid, right}, -1},
+      {n.x, n.y + h, level, false, grid::CellFill::Interpolate, {left, mid, bl, bottom}, -1},
+      {n.x + h, n.y + h, level, false, grid::CellFill::Interpolate, {mid, right, bottom, br}, -1},
+  }};
+  for (const Node& c : children) {
+    nextActive_.push_back(uint32_t(nodes_.size()));
+    nodes_.push_back(c);
+  }
+}
+
+void Subsampler::classify(uint32_t index) {
+  Node& n = nodes_[index];
+  const SubsampleSettings& s = settings_->subsample;
+  if (uniform(n)) {
+    const bool textured = samples_[n.corners[0]].texture >= 0;
+    n.fill = s.fill == UniformFill::Exact ? grid::CellFill::Traced
+             : textured                   ? grid::CellFill::Textured
+                                          : grid::CellFill::Interpolate;
+    return;
+  }
+  if (canSplit(n)) return split(index);
+  n.edge = true;
+  n.fill = s.edge == EdgeFill::Trace ? grid::CellFill::Traced : grid::CellFill::Corner;
+}
+
+void Subsampler::emitLeaves(uint32_t index) {
+  const Node& n = nodes_[index];
+  if (n.firstChild >= 0) {
+    for (uint32_t k = 0; k < 4; ++k) emitLeaves(uint32_t(n.firstChild) + k);
+    return;
+  }
+  grid_->cells.push_back({n.x, n.y, n.level, n.fill, n.corners});
+  leafEdge_.push_back(n.edge);
+}
+
+template <class Queries>
+void Subsampler::render(const Queries& queries, const World& world, const FrameRequest& request,
+                        Image8& image, grid::GridFrame& grid, ThreadPool& pool,
+                        const CancelToken* cancel, SubsampleStats& stats, TraceCounters& counters) {
+  auto sampleStart = Clock::now();
+  start(request, grid);
+  Frame<Queries> frame(*this, queries, world, request, pool);
+  frame.tracePending();
+  while (!active_.empty() && !(cancel && cancel->cancelled())) {
+    // This pass splits cells of one level: their new points are that
+    // level's, spaced half a cell apart.
+    const int level = nodes_[active_.front()].level;
+    shared_.reset(active_.size() / 2, std::max(0, grid.depth - level - 1));
+    auto splitStart = Clock::now();
+    for (uint32_t n : active_) classify(n);
+    stats.splitMs += millisecondsSince(splitStart);
+    stats.deepestLevel = nodes_[active_.back()].level;
+    frame.tracePending();
+    active_.swap(nextActive_);
+    nextActive_.clear();
+  }
+  const uint32_t baseCells = uint32_t(grid.baseWidth) * uint32_t(grid.baseHeight);
+  auto leavesStart = Clock::now();
+  for (uint32_t n = 0; n < baseCells; ++n) emitLeaves(n);
+  stats.splitMs += millisecondsSince(leavesStart);
+  grid.samples.assign(samples_.begin(), samples_.begin() + ptrdiff_t(sampleCount_));
+  stats.samples = grid.samples.size();
+  stats.sampleMs = millisecondsSince(sampleStart);
+
+  auto fillStart = Clock::now();
+  if (!(cancel && cancel->cancelled())) frame.fill(image);
+  for (size_t i = 0; i < grid.cells.size(); ++i) {
+    const grid::Cell& cell = grid.cells[i];
+    const size_t pixels = size_t(grid::cellBox(grid, cell).pixelCount());
+    ++stats.cellsByFill[size_t(cell.fill)];
+    if (cell.fill != grid::CellFill::Traced) {
+      stats.pixelsInterpolated += pixels;
+      continue;
+    }
+    stats.pixelsTraced += pixels;
+    ++(leafEdge_[i] ? stats.edgeCells : stats.exactCells);
+  }
+  stats.edgeCells += stats.cellsByFill[size_t(grid::CellFill::Corner)];
+  copyTracedPixels(image, grid);
+  stats.strayedPixels = frame.totalStrays;
+  stats.fillMs = millisecondsSince(fillStart);
+  counters += frame.total;
+}
+
+void Subsampler::copyTracedPixels(const Image8& image, grid::GridFrame& grid) const {
+  for (const grid::Cell& cell : grid.cells) {
+    if (cell.fill != grid::CellFill::Traced) continue;
+    const grid::CellBox box = grid::cellBox(grid, cell);
+    for (int y = box.rows.begin; y < box.rows.end; ++y) {
+      const uint8_t* row = image.at(box.columns.begin, y);
+      grid.tracedPixels.insert(grid.tracedPixels.end(), row, row + size_t(box.columns.size()) * 3);
+    }
+  }
+}
+
+template void Subsampler::render<World>(const World&, const World&, const FrameRequest&, Image8&,
+                                        grid::GridFrame&, ThreadPool&, const CancelToken*,
+                                        SubsampleStats&, TraceCounters&);
+template void Subsampler::render<FastQueries>(const FastQueries&, const World&, const FrameRequest&,
+                                              Image8&, grid::GridFrame&, ThreadPool&,
+                                              const CancelToken*, SubsampleStats&, TraceCounters&);
+
+}  // namespace paprsek

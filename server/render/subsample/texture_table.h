@@ -1,0 +1,29 @@
+#pragma once
+// Numbers a scene's textures for the adaptive grid (a textured sample names
+// its texture by index) and samples them by that number, so the renderer's
+// own reconstruction of textured cells follows the grid's rule.
+
+#include <unordered_map>
+#include <vector>
+
+#include "grid/reconstruct.h"
+#include "render/scene/scene.h"
+
+namespace paprsek {
+
+class TextureTable final : public grid::TextureSource {
+ public:
+  explicit TextureTable(const Scene& scene);
+
+  /// The texture's index, or -1 for an untextured material.
+  int32_t id(const Material& m) const;
+  const Texture& texture(int32_t id) const { return *textures_[size_t(id)]; }
+  size_t size() const { return textures_.size(); }
+  grid::Rgb sample(int32_t id, float u, float v) const override;
+
+ private:
+  std::vector<const Texture*> textures_;
+  std::unordered_map<const Texture*, int32_t> ids_;
+};
+
+}  // namespace paprsek

@@ -1,0 +1,216 @@
+// Adaptive subsampling (thesis 3.2.1) through the renderer's entry point:
+// where cells split, what each fill mode produces, and that the grid it
+// returns reconstructs to the very image it rendered.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "grid/canonical_order.h"
+#include "grid/grid_codec.h"
+#include "grid/reconstruct.h"
+#include "render/core/renderer.h"
+#include "render/geometry/primitives.h"
+#include "render/scene/scene_loader.h"
+#include "render/subsample/quality.h"
+#include "render/subsample/texture_table.h"
+
+namespace paprsek {
+namespace {
+
+constexpr int kW = 160, kH = 120;
+
+Material matte(Color c, float reflectivity = 0) {
+  Material m;
+  m.color = c;
+  m.reflectivity = reflectivity;
+  return m;
+}
+
+/// A floor under the camera, seen from above, a ball on it, and lights.
+std::shared_ptr<Scene> floorScene(std::vector<PointLight> lights, bool ball = true,
+                                  float floorReflectivity = 0) {
+  auto s = std::make_shared<Scene>();
+  s->background = {0.2f, 0.3f, 0.5f};
+  s->materials = {matte({0.8f, 0.8f, 0.8f}, floorReflectivity), matte({0.9f, 0.2f, 0.2f})};
+  s->objects.push_back({"floor", std::make_shared<Plane>(Vec3{0, 0, 0}, Vec3{0, 1, 0}, 0), {}});
+  if (ball) s->objects.push_back({"ball", std::make_shared<Sphere>(Vec3{0, 1, 0}, 1, 1), {}});
+  s->lights = std::move(lights);
+  return s;
+}
+
+FrameRequest request(bool subsample, int depth = 4) {
+  FrameRequest r{*Camera::lookAt({0, 8, 0.01f}, {0, 0, 0}, {0, 1, 0}, 60), {}, 0};
+  RenderSettings& s = r.settings;
+  s.width = kW, s.height = kH, s.maxDepth = 2;
+  s.subsample.enabled = subsample;
+  s.subsample.gridWidth = 20, s.subsample.gridHeight = 15;
+  s.subsample.depth = depth;
+  s.subsample.contrast = 0;  // identifiers only, unless a test says otherwise
+  return r;
+}
+
+struct Rendered {
+  FrameBuffers out;
+  FrameStats stats;
+};
+
+Rendered render(std::shared_ptr<const Scene> scene, const FrameRequest& r) {
+  static auto pool = makeThreadPool(2);
+  Rendered result;
+  result.stats = Renderer(std::move(scene)).render(r, result.out, *pool);
+  return result;
+}
+
+const SubsampleStats& sub(const Rendered& r) { return *r.stats.subsample; }
+
+TEST(Subsample, UniformRegionInterpolatesWithoutSplitting) {
+  // The camera sees only the floor; the light is overhead, so every sample
+  // sees the floor lit by it.
+  auto scene = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}}, false);
+  FrameRequest r = request(true);
+  r.settings.subsample.contrast = 0.5f;
+  Rendered g = render(scene, r);
+  EXPECT_EQ(g.out.grid.cells.size(), 20u * 15u);
+  EXPECT_EQ(sub(g).samples, 21u * 16u);
+  EXPECT_EQ(sub(g).cellsByFill[size_t(grid::CellFill::Interpolate)], 20u * 15u);
+  EXPECT_EQ(sub(g).pixelsInterpolated, size_t(kW * kH));
+  EXPECT_EQ(sub(g).pixelsTraced, 0u);
+  EXPECT_GT(psnr(g.out.image, render(scene, request(false)).out.image), 40);
+}
+
+TEST(Subsample, ObjectEdgeSplitsToTheDepthLimit) {
+  auto scene = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}});
+  Rendered g = render(scene, request(true, 3));
+  EXPECT_EQ(sub(g).deepestLevel, 3);
+  EXPECT_GT(sub(g).edgeCells, 0u);
+  size_t atLimit = 0;
+  for (const grid::Cell& c : g.out.grid.cells) atLimit += c.level == 3;
+  EXPECT_GT(atLimit, 20u);  // the ball's outline is about 100 pixels long
+  EXPECT_GT(g.out.grid.cells.size(), 20u * 15u);
+  // Edge cells are traced, so the outline is as sharp as at full quality;
+  // only the shading inside the ball is interpolated.
+  const Image8 full = render(scene, request(false)).out.image;
+  EXPECT_GT(psnr(g.out.image, full), 38);
+  EXPECT_GT(fractionWithin(g.out.image, full, 8), 0.97);
+}
+
+size_t cellCount(std::shared_ptr<const Scene> scene, const FrameRequest& r) {
+  return render(std::move(scene), r).out.grid.cells.size();
+}
+
+TEST(Subsample, ShadowEdgesOfTwoColouredLightsSplit) {
+  // Two lights of different colours cast two shadows of the ball.
+  auto scene = floorScene(
+      {{"red", {-6, 8, 0}, {1, 0.2f, 0.2f}, 1, {}}, {"blue", {6, 8, 0}, {0.2f, 0.2f, 1}, 1, {}}});
+  FrameRequest withShadows = request(true), noShadows = request(true);
+  noShadows.settings.shadows = false;
+  const size_t shadowed = cellCount(scene, withShadows), plain = cellCount(scene, noShadows);
+  EXPECT_GT(shadowed, plain + 40) << "the two shadow outlines should split cells";
+  // Both shadows keep their own colour: the interpolated image matches.
+  EXPECT_GT(psnr(render(scene, withShadows).out.image, render(scene, request(false)).out.image),
+            30);
+}
+
+TEST(Subsample, ReflectionBoundarySplits) {
+  auto mirror = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}}, true, 0.6f);
+  auto matteFloor = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}}, true, 0);
+  FrameRequest r = request(true);
+  // The camera looks slantwise, so the floor mirrors the ball beside it.
+  r.camera = *Camera::lookAt({0, 2, 7}, {0, 0.5f, 0}, {0, 1, 0}, 60);
+  EXPECT_GT(cellCount(mirror, r), cellCount(matteFloor, r) + 20);
+}
+
+TEST(Subsample, ExactFillEqualsFullQualityWhereNothingFallsBetweenSamples) {
+  auto scene = floorScene({{"key", {-3, 9, 2}, {1, 0.9f, 0.8f}, 1, {}},
+                           {"fill", {4, 6, -2}, {0.3f, 0.4f, 0.9f}, 0.6f, {}}},
+                          true, 0.3f);
+  FrameRequest r = request(true, 4);
+  r.settings.subsample.fill = UniformFill::Exact;
+  r.settings.subsample.gridWidth = 40, r.settings.subsample.gridHeight = 30;
+  Rendered exact = render(scene, r);
+  EXPECT_EQ(sub(exact).pixelsTraced, size_t(kW * kH));
+  EXPECT_GT(sub(exact).exactCells, 0u);
+  EXPECT_GE(fractionWithin(exact.out.image, render(scene, request(false)).out.image, 1), 0.999);
+}
+
+TEST(Subsample, EdgeFillUsesNoTracingAtTheEdges) {
+  auto scene = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}});
+  FrameRequest r = request(true, 2);
+  r.settings.subsample.edge = EdgeFill::Fill;
+  Rendered g = render(scene, r);
+  EXPECT_EQ(sub(g).pixelsTraced, 0u);
+  EXPECT_GT(sub(g).cellsByFill[size_t(grid::CellFill::Corner)], 0u);
+  r.settings.subsample.edge = EdgeFill::Trace;
+  r.settings.subsample.edgeCornerObjectsOnly = true;
+  Rendered corners = render(scene, r);
+  EXPECT_GT(sub(corners).pixelsTraced, 0u);
+  EXPECT_GT(psnr(corners.out.image, render(scene, request(false)).out.image), 35);
+}
+
+TEST(Subsample, ContrastSplitsHighlightsInsideOneObject) {
+  auto scene = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}});
+  scene->materials[1].specular = 0.9f;
+  scene->materials[1].shininess = 80;
+  FrameRequest idsOnly = request(true), contrast = request(true);
+  contrast.settings.subsample.contrast = 0.05f;
+  EXPECT_GT(cellCount(scene, contrast), cellCount(scene, idsOnly));
+}
+
+TEST(Subsample, GridReconstructsToTheRenderedImage) {
+  const std::string dir = std::string(PAPRSEK_SOURCE_DIR) + "/scenes/";
+  for (const char* name : {"textured.json", "mirrors.json"}) {
+    auto scene = std::make_shared<const Scene>(loadScene(dir + name));
+    FrameRequest r = request(true);
+    const CameraSpec& c = scene->camera;
+    r.camera = *Camera::lookAt(c.eye, c.target, c.up, c.fovY);
+    r.settings.subsample.contrast = 0.1f;
+    Rendered g = render(scene, r);
+    TextureTable textures(*scene);
+    std::vector<uint8_t> rebuilt;
+    grid::reconstruct(g.out.grid, &textures, rebuilt);
+    EXPECT_EQ(rebuilt, g.out.image.pixels) << name;
+    if (std::string(name) == "textured.json") {
+      EXPECT_GT(sub(g).cellsByFill[size_t(grid::CellFill::Textured)], 0u);
+    }
+  }
+}
+
+TEST(Subsample, GridSurvivesItsWireFormAndComesOutSmall) {
+  const std::string dir = std::string(PAPRSEK_SOURCE_DIR) + "/scenes/";
+  auto scene = std::make_shared<const Scene>(loadScene(dir + "textured.json"));
+  FrameRequest r = request(true);
+  const CameraSpec& c = scene->camera;
+  r.camera = *Camera::lookAt(c.eye, c.target, c.up, c.fovY);
+  r.settings.width = 640, r.settings.height = 480;
+  r.settings.subsample.gridWidth = 80, r.settings.subsample.gridHeight = 60;
+  r.settings.subsample.contrast = 0.1f;
+  Rendered g = render(scene, r);
+  ASSERT_TRUE(grid::hasCanonicalOrder(g.out.grid));
+  const std::vector<uint8_t> wire = grid::encodeGrid(g.out.grid);
+  EXPECT_EQ(grid::decodeGrid(wire), g.out.grid);
+  EXPECT_LT(wire.size(), g.out.image.pixels.size() * 2 / 3);  // smaller than the raw pixels
+}
+
+TEST(Subsample, ReferenceAndFastTracersMakeTheSameGrid) {
+  auto scene = floorScene({{"key", {-3, 9, 2}, {1, 1, 1}, 1, {}}}, true, 0.3f);
+  FrameRequest fast = request(true), reference = request(true);
+  reference.settings.tracer = TracerKind::Reference;
+  Rendered a = render(scene, fast), b = render(scene, reference);
+  EXPECT_EQ(a.out.grid.cells.size(), b.out.grid.cells.size());
+  EXPECT_GE(fractionWithin(a.out.image, b.out.image, 1), 0.999);
+}
+
+TEST(Subsample, ScaleTracesFewerPixelsAndBlowsThemUp) {
+  auto scene = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}});
+  FrameRequest r = request(false);
+  r.settings.scale = 4;
+  Rendered g = render(scene, r);
+  EXPECT_EQ(g.out.image.width, kW);
+  EXPECT_EQ(g.out.traced.width, kW / 4);
+  EXPECT_EQ(g.stats.counters.primaryRays, size_t(kW / 4 * kH / 4));
+  EXPECT_EQ(0, std::memcmp(g.out.image.at(0, 0), g.out.image.at(3, 3), 3));
+}
+
+}  // namespace
+}  // namespace paprsek
