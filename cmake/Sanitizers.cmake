@@ -15,3 +15,16 @@ if(_san)
   target_compile_options(paprsek_options INTERFACE ${_san} -g)
   target_link_options(paprsek_options INTERFACE ${_san})
 endif()
+
+# PAPRSEK_FUZZ: the libFuzzer targets in tests/fuzz (clang only). All code
+# gets libFuzzer's coverage instrumentation, so the one clang
+# ASan+UBSan build can also be the fuzzer build.
+option(PAPRSEK_FUZZ "Build the libFuzzer targets (clang; best with PAPRSEK_SANITIZE=address)" OFF)
+if(PAPRSEK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PAPRSEK_FUZZ needs clang (libFuzzer); the compiler is "
+                        "${CMAKE_CXX_COMPILER_ID}: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(paprsek_options INTERFACE -fsanitize=fuzzer-no-link)
+  target_link_options(paprsek_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()

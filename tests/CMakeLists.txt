@@ -20,21 +20,28 @@ add_executable(paprsek_common_tests
   unit/common/settings_test.cpp
   unit/common/wire_test.cpp)
 target_link_libraries(paprsek_common_tests PRIVATE paprsek_common GTest::gtest_main)
-gtest_discover_tests(paprsek_common_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(paprsek_common_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS common)
 
 # Integration: a real paprsek-server per test on a loopback port, driven
 # by the probe's connection library or the real paprsek-probe.
 add_executable(paprsek_integration_tests
   integration/animation_scene_test.cpp
+  integration/backpressure_test.cpp
   integration/bad_input_test.cpp
+  integration/deadlines_test.cpp
   integration/handshake_test.cpp
   integration/harness.cpp
+  integration/lifecycle_test.cpp
+  integration/limits_test.cpp
   integration/multi_client_test.cpp
   integration/process.cpp
   integration/refinement_test.cpp
   integration/settings_test.cpp
-  integration/shutdown_and_probe_test.cpp)
-target_link_libraries(paprsek_integration_tests PRIVATE paprsek_probe GTest::gtest_main)
+  integration/shutdown_and_probe_test.cpp
+  integration/wire_convert_test.cpp)
+# paprsek_net for wire_convert_test, the one test of server code in-process.
+target_link_libraries(paprsek_integration_tests PRIVATE paprsek_probe paprsek_net
+  GTest::gtest_main)
 target_compile_definitions(paprsek_integration_tests PRIVATE
   PAPRSEK_SERVER_BIN="$<TARGET_FILE:paprsek-server>"
   PAPRSEK_PROBE_BIN="$<TARGET_FILE:paprsek-probe>"
@@ -43,3 +50,42 @@ add_dependencies(paprsek_integration_tests paprsek-server paprsek-probe)
 gtest_discover_tests(paprsek_integration_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS integration TIMEOUT 60)
 # --- protocol and integration tests (end)
+
+# --- client tests (begin)
+# Unit tests of the client's decoder, network link, input and settings,
+# and end-to-end runs of the real paprsek-client (under an Xvfb started by
+# the test, Mesa's software OpenGL) against a real paprsek-server or an
+# in-test fake server.
+if(PAPRSEK_CLIENT)
+  file(GLOB CLIENT_TEST_SOURCES CONFIGURE_DEPENDS client/*.cpp)
+  add_executable(paprsek_client_tests ${CLIENT_TEST_SOURCES} integration/process.cpp)
+  target_include_directories(paprsek_client_tests PRIVATE integration)
+  target_link_libraries(paprsek_client_tests PRIVATE paprsek_client_logic paprsek_texture
+    libjpeg-turbo::turbojpeg GTest::gtest_main)
+  target_compile_definitions(paprsek_client_tests PRIVATE
+    PAPRSEK_CLIENT_BIN="$<TARGET_FILE:paprsek-client>"
+    PAPRSEK_SERVER_BIN="$<TARGET_FILE:paprsek-server>"
+    PAPRSEK_RENDER_BIN="$<TARGET_FILE:paprsek-render>"
+    PAPRSEK_PROBE_BIN=""
+    PAPRSEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(paprsek_client_tests paprsek-client paprsek-server paprsek-render)
+  gtest_discover_tests(paprsek_client_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS client TIMEOUT 90)
+endif()
+# --- client tests (end)
+
+# --- fuzz targets (begin)
+# libFuzzer targets (PAPRSEK_FUZZ, clang): the server's message decoder,
+# the scene loader and the probe's JPEG frame decode. Seeds in
+# fuzz/corpus/<target>/; .ci/fuzz.sh SECONDS runs each.
+if(PAPRSEK_FUZZ)
+  function(paprsek_fuzz_target name)
+    add_executable(fuzz_${name} fuzz/${name}_fuzz.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  endfunction()
+  paprsek_fuzz_target(message_decoder paprsek_common)
+  paprsek_fuzz_target(scene_loader paprsek_scene)
+  paprsek_fuzz_target(jpeg_frame paprsek_probe)
+endif()
+# --- fuzz targets (end)

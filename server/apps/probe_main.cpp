@@ -149,6 +149,9 @@ int main(int argc, char** argv) {
   app.add_option("--rate", o.cameraRate, "Camera messages per second while moving")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
+  app.add_option("--reconnect", o.reconnectSeconds,
+                 "On a lost connection, keep reconnecting for this many seconds")
+      ->check(CLI::PositiveNumber);
   app.add_option("--frames", o.frames, "Stop after this many frames (default 10)");
   app.add_option("--seconds", o.seconds, "Stop after this many seconds")
       ->check(CLI::PositiveNumber);

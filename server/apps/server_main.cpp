@@ -23,11 +23,18 @@ struct Options {
   std::string token;
   bool insecure = false;
   std::string logLevel = "info";
-  int handshakeTimeoutMs = 5000;
+  // Limits in milliseconds (net::SessionLimits).
+  int handshakeMs = 5000;
+  int messageMs = 10000;
+  int idleMs = 60000;
+  int writeMs = 10000;
+  int authWindowMs = 60000;
 };
 
 void checkExposure(const Options& o) {
-  auto address = boost::asio::ip::make_address(o.server.bind);
+  boost::system::error_code ec;
+  auto address = boost::asio::ip::make_address(o.server.bind, ec);
+  if (ec) throw CLI::ValidationError("--bind", "'" + o.server.bind + "' is not an IP address");
   if (!address.is_loopback() && !o.server.token && !o.insecure)
     throw CLI::ValidationError("--bind", "serving " + o.server.bind +
                                              " without --token lets anyone on the network in; "
@@ -38,7 +45,12 @@ int run(Options& o) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("paprsek-server"));
   spdlog::set_level(spdlog::level::from_str(o.logLevel));
   if (!o.token.empty()) o.server.token = o.token;
-  o.server.handshakeTimeout = std::chrono::milliseconds(o.handshakeTimeoutMs);
+  using std::chrono::milliseconds;
+  o.server.limits.handshake = milliseconds(o.handshakeMs);
+  o.server.limits.message = milliseconds(o.messageMs);
+  o.server.limits.idle = milliseconds(o.idleMs);
+  o.server.limits.write = milliseconds(o.writeMs);
+  o.server.authWindow = milliseconds(o.authWindowMs);
   checkExposure(o);
   auto catalog = net::SceneCatalog::load(o.scenesDir, o.scene);
   for (const std::string& w : catalog.warnings()) spdlog::warn("scene skipped: {}", w);
@@ -54,6 +66,37 @@ int run(Options& o) {
   server.run();
   spdlog::info("stopped");
   return 0;
+}
+
+void addMillis(CLI::App& app, const std::string& flag, int& value, const std::string& what) {
+  app.add_option(flag, value, what + " (milliseconds)")
+      ->check(CLI::Range(10, 3600000))
+      ->capture_default_str();
+}
+
+void addLimits(CLI::App& app, Options& o) {
+  addMillis(app, "--handshake-timeout", o.handshakeMs,
+            "Time a new client has to complete the handshake");
+  addMillis(app, "--message-timeout", o.messageMs,
+            "Time a message has to arrive whole after its first byte (slow senders are closed)");
+  addMillis(app, "--idle-timeout", o.idleMs,
+            "Silence after which a session is closed (clients ping to stay)");
+  addMillis(app, "--write-timeout", o.writeMs,
+            "Time a queued write may make no progress before the client is dropped");
+  app.add_option("--max-queued", o.server.limits.maxQueuedMessages,
+                 "Messages queued for one client before it is dropped as not reading")
+      ->check(CLI::Range(4, 4096))
+      ->capture_default_str();
+  app.add_option("--send-buffer", o.server.sendBuffer,
+                 "Kernel send buffer per client in bytes (0: the system's); with --write-timeout "
+                 "it bounds what a client that stops reading can hold up")
+      ->check(CLI::Range(0, 64 << 20))
+      ->capture_default_str();
+  app.add_option("--auth-failures", o.server.authFailures,
+                 "Wrong tokens per address within --auth-window before it is refused")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  addMillis(app, "--auth-window", o.authWindowMs, "Window of the failed-token limit");
 }
 
 }  // namespace
@@ -77,10 +120,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-clients", o.server.maxClients, "Clients served at once")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
-  app.add_option("--handshake-timeout", o.handshakeTimeoutMs,
-                 "Milliseconds a new client has to complete the handshake")
-      ->check(CLI::Range(10, 600000))
-      ->capture_default_str();
+  addLimits(app, o);
   app.add_option("--log-level", o.logLevel, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();

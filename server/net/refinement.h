@@ -19,9 +19,12 @@ inline proto::FrameKind nextRefinement(proto::FrameKind delivered) {
 }
 
 /// The render settings of a frame of `kind` for a session whose drafts use
-/// `draft`. Full quality is the draft's settings today; once adaptive
-/// subsampling lands, it is where subsampling is switched off.
+/// `draft`: refinements are exact (no adaptive subsampling, full pixel
+/// size), the anti-aliased one also supersampled.
 inline RenderSettings refinedSettings(RenderSettings draft, proto::FrameKind kind) {
+  if (kind == proto::FrameKind::Draft) return draft;
+  draft.subsample.enabled = false;
+  draft.scale = 1;
   if (kind == proto::FrameKind::AntiAliased)
     draft.samplesPerAxis = std::max(2, draft.samplesPerAxis);
   return draft;

@@ -39,12 +39,14 @@ Server::Server(const ServerOptions& options, SceneCatalog catalog)
       pool_(makeThreadPool(options.threads)),
       encoder_(2),
       scheduler_(*pool_, encoder_),
+      authLimiter_(options.authFailures, options.authWindow),
       context_{catalog_,
                scheduler_,
                registry_,
                options.token,
                welcomeMessage(catalog_, options.name),
-               options.handshakeTimeout} {}
+               options.limits,
+               authLimiter_} {}
 
 Server::~Server() {
   scheduler_.stop();
@@ -78,6 +80,8 @@ asio::awaitable<void> Server::acceptLoop() {
       continue;
     }
     socket.set_option(tcp::no_delay(true), ec);
+    if (options_.sendBuffer > 0)
+      socket.set_option(asio::socket_base::send_buffer_size(options_.sendBuffer), ec);
     bool full = registry_.count().load() >= options_.maxClients;
     auto session = std::make_shared<Session>(std::move(socket), context_, full);
     registry_.add(session);

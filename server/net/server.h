@@ -24,7 +24,10 @@ struct ServerOptions {
   int threads = 0;    // render threads; 0: all cores
   std::optional<std::string> token;
   int maxClients = 16;
-  std::chrono::milliseconds handshakeTimeout{5000};
+  int sendBuffer = 0;  // each client socket's kernel send buffer in bytes; 0: the system's
+  SessionLimits limits;
+  int authFailures = 5;  // wrong tokens per address within authWindow
+  std::chrono::milliseconds authWindow{60000};
   std::string name = "paprsek-server";
 };
 
@@ -57,6 +60,7 @@ class Server {
   EncoderStage encoder_;
   Scheduler scheduler_;
   SessionRegistry registry_;
+  AuthLimiter authLimiter_;
   ServerContext context_;
   bool stopping_ = false;
 };

@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "net/auth_limiter.h"
 #include "net/render_job.h"
 #include "net/scene_catalog.h"
 #include "net/scheduler.h"
+#include "net/session_limits.h"
 #include "net/session_registry.h"
 
 namespace paprsek::net {
@@ -20,7 +22,8 @@ struct ServerContext {
   SessionRegistry& registry;
   std::optional<std::string> token;  // set: clients must prove they know it
   std::vector<uint8_t> welcome;      // the encoded Welcome, the same for all
-  std::chrono::milliseconds handshakeTimeout{5000};
+  SessionLimits limits;
+  AuthLimiter& authLimiter;
   Clock::time_point started = Clock::now();
 };
 

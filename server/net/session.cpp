@@ -11,17 +11,13 @@ using proto::ErrorCode;
 using proto::MessageType;
 using proto::ProtocolError;
 
-// Frames are bounded by credits; this bounds everything else (pongs, ...)
-// for a client that stops reading.
-constexpr size_t kMaxQueuedMessages = 64;
-constexpr auto kLinger = std::chrono::seconds(1);
-
-std::string peerName(const tcp::socket& socket) {
+tcp::endpoint remoteEndpoint(const tcp::socket& socket) {
   boost::system::error_code ec;
   auto endpoint = socket.remote_endpoint(ec);
-  if (ec) return "unknown peer";
-  return endpoint.address().to_string() + ":" + std::to_string(endpoint.port());
+  return ec ? tcp::endpoint() : endpoint;
 }
+
+std::string ms(std::chrono::milliseconds t) { return std::to_string(t.count()) + " ms"; }
 
 }  // namespace
 
@@ -32,9 +28,13 @@ Session::Session(tcp::socket socket, ServerContext& context, bool full)
       stream_(context.catalog, context.registry.count(), context.catalog.initialIndex(),
               Clock::now()),
       deadline_(strand_),
+      writeDeadline_(strand_),
       linger_(strand_),
-      full_(full),
-      peer_(peerName(socket_)) {}
+      full_(full) {
+  tcp::endpoint remote = remoteEndpoint(socket_);
+  peerAddress_ = remote.address().to_string();
+  peer_ = peerAddress_ + ":" + std::to_string(remote.port());
+}
 
 void Session::start() {
   auto self = shared_from_this();
@@ -58,7 +58,7 @@ asio::awaitable<void> Session::run() {
                           "server full: no more clients accepted (--max-clients)");
     co_await handshake();
     for (;;) {
-      proto::ClientMessage message = co_await readMessage();
+      proto::ClientMessage message = co_await readMessage(true);
       if (std::holds_alternative<proto::Bye>(message)) {
         spdlog::info("{}: bye", peer_);
         beginClose();
@@ -83,8 +83,8 @@ asio::awaitable<void> Session::run() {
 }
 
 asio::awaitable<void> Session::handshake() {
-  armHandshakeDeadline();
-  proto::ClientMessage first = co_await readMessage();
+  armDeadline(context_.limits.handshake, "no handshake within " + ms(context_.limits.handshake));
+  proto::ClientMessage first = co_await readMessage(false);
   auto* hello = std::get_if<proto::Hello>(&first);
   if (!hello)
     throw ProtocolError(ErrorCode::UnexpectedMessage, uint16_t(typeOf(first)),
@@ -94,44 +94,68 @@ asio::awaitable<void> Session::handshake() {
                         "Hello: protocol version " + std::to_string(hello->version) +
                             " not supported; this server speaks version " +
                             std::to_string(proto::kProtocolVersion));
-  if (context_.token) {
-    auth::Nonce nonce = auth::randomNonce();
-    send(proto::encode(proto::AuthChallenge{nonce}));
-    proto::ClientMessage reply = co_await readMessage();
-    auto* response = std::get_if<proto::AuthResponse>(&reply);
-    if (!response)
-      throw ProtocolError(ErrorCode::UnexpectedMessage, uint16_t(typeOf(reply)),
-                          std::string(messageTypeName(typeOf(reply))) +
-                              ": expected AuthResponse to the AuthChallenge");
-    if (!auth::constantTimeEqual(auth::authProof(*context_.token, nonce), response->proof))
-      throw ProtocolError(ErrorCode::AuthFailed, uint16_t(MessageType::AuthResponse),
-                          "AuthResponse: wrong token");
-  }
-  deadline_.cancel();
+  if (context_.token) co_await authenticate();
   welcomed_ = true;
+  armDeadline(context_.limits.idle, "no message for " + ms(context_.limits.idle) +
+                                        " (idle; a Ping keeps a session open)");
   spdlog::info("{}: welcome '{}'", peer_, hello->clientName);
   send(context_.welcome);
   context_.scheduler.add(shared_from_this());
 }
 
-void Session::armHandshakeDeadline() {
-  deadline_.expires_after(context_.handshakeTimeout);
-  deadline_.async_wait([self = shared_from_this()](boost::system::error_code ec) {
-    if (ec || self->welcomed_) return;
-    self->fail(
-        ErrorCode::Timeout, 0,
-        "no handshake within " + std::to_string(self->context_.handshakeTimeout.count()) + " ms");
+asio::awaitable<void> Session::authenticate() {
+  auto wait = context_.authLimiter.retryAfter(peerAddress_, Clock::now());
+  if (wait.count() > 0)
+    throw ProtocolError(ErrorCode::AuthFailed, uint16_t(MessageType::Hello),
+                        "Hello: too many failed token attempts from " + peerAddress_ +
+                            "; try again in " + ms(wait));
+  auth::Nonce nonce = auth::randomNonce();
+  send(proto::encode(proto::AuthChallenge{nonce}));
+  proto::ClientMessage reply = co_await readMessage(false);
+  auto* response = std::get_if<proto::AuthResponse>(&reply);
+  if (!response)
+    throw ProtocolError(ErrorCode::UnexpectedMessage, uint16_t(typeOf(reply)),
+                        std::string(messageTypeName(typeOf(reply))) +
+                            ": expected AuthResponse to the AuthChallenge");
+  if (!auth::constantTimeEqual(auth::authProof(*context_.token, nonce), response->proof)) {
+    context_.authLimiter.failed(peerAddress_, Clock::now());
+    throw ProtocolError(ErrorCode::AuthFailed, uint16_t(MessageType::AuthResponse),
+                        "AuthResponse: wrong token");
+  }
+}
+
+void Session::armDeadline(std::chrono::milliseconds after, std::string text) {
+  uint64_t armed = ++deadlineArmed_;
+  deadlineText_ = std::move(text);
+  deadline_.expires_after(after);
+  deadline_.async_wait([self = shared_from_this(), armed](boost::system::error_code ec) {
+    if (ec || armed != self->deadlineArmed_) return;
+    self->fail(ErrorCode::Timeout, 0, self->deadlineText_);
   });
 }
 
-asio::awaitable<proto::ClientMessage> Session::readMessage() {
-  co_await asio::async_read(socket_, asio::buffer(header_), asio::use_awaitable);
+asio::awaitable<proto::ClientMessage> Session::readMessage(bool timed) {
+  // Waits for the first byte under the idle (or handshake) deadline; the
+  // rest of the message then has the message deadline.
+  size_t got = co_await socket_.async_read_some(asio::buffer(header_), asio::use_awaitable);
+  if (closing_) throw Closing{};
+  const auto& limits = context_.limits;
+  if (timed)
+    armDeadline(limits.message,
+                "message not complete within " + ms(limits.message) + " (slow sender)");
+  if (got < header_.size())
+    co_await asio::async_read(socket_, asio::buffer(header_.data() + got, header_.size() - got),
+                              asio::use_awaitable);
   if (closing_) throw Closing{};
   proto::Header header = proto::parseHeader(header_);
   const proto::MessageTypeInfo& info = proto::checkHeader(header, proto::Direction::ClientToServer);
+  if (timed) deadlineText_ = std::string(info.name) + ": " + deadlineText_;
   payload_.resize(header.length);  // within the type's cap: at most a few hundred bytes
   co_await asio::async_read(socket_, asio::buffer(payload_), asio::use_awaitable);
   if (closing_) throw Closing{};
+  if (timed)
+    armDeadline(limits.idle,
+                "no message for " + ms(limits.idle) + " (idle; a Ping keeps a session open)");
   co_return proto::decodeClientMessage(info.type, payload_);
 }
 
@@ -147,82 +171,6 @@ asio::awaitable<void> Session::drain() {
     if (ec) peerDone_ = true;
   }
   if (!writing_) closeNow();
-}
-
-// ---- the write side
-
-void Session::send(std::vector<uint8_t> message) {
-  if (closing_ || closed_) return;
-  if (writes_.size() >= kMaxQueuedMessages) {
-    writes_.resize(writing_ ? 1 : 0);  // the front one may be on its way
-    fail(ErrorCode::SlowConsumer, 0, "client is not reading: write queue full");
-    return;
-  }
-  writes_.push_back(std::move(message));
-  if (!writing_) writeNext();
-}
-
-void Session::writeNext() {
-  if (writes_.empty()) {
-    writing_ = false;
-    if (closing_) finishWrites();
-    return;
-  }
-  writing_ = true;
-  asio::async_write(socket_, asio::buffer(writes_.front()),
-                    [self = shared_from_this()](boost::system::error_code ec, size_t) {
-                      if (ec) {
-                        self->writes_.clear();
-                        self->writing_ = false;
-                        self->peerDone_ = true;
-                        self->beginClose();
-                        self->closeNow();
-                        return;
-                      }
-                      self->writes_.pop_front();
-                      self->writeNext();
-                    });
-}
-
-// ---- closing: Error (if any) first, then shutdown(send), linger, close
-
-void Session::fail(ErrorCode code, uint16_t type, const std::string& text) {
-  if (closing_) return;
-  spdlog::warn("{}: {} ({})", peer_, text, proto::errorCodeName(code));
-  send(proto::encode(proto::Error{code, type, text}));
-  beginClose();
-}
-
-void Session::beginClose() {
-  if (closing_) return;
-  closing_ = true;
-  stream_.close();
-  context_.scheduler.remove(this);
-  deadline_.cancel();
-  if (!writing_) finishWrites();
-}
-
-void Session::finishWrites() {
-  if (closed_) return;
-  if (peerDone_) return closeNow();
-  boost::system::error_code ec;
-  socket_.shutdown(tcp::socket::shutdown_send, ec);
-  linger_.expires_after(kLinger);
-  linger_.async_wait([self = shared_from_this()](boost::system::error_code) { self->closeNow(); });
-}
-
-void Session::closeNow() {
-  if (closed_) return;
-  closed_ = true;
-  closing_ = true;
-  stream_.close();
-  context_.scheduler.remove(this);
-  boost::system::error_code ec;
-  socket_.close(ec);
-  deadline_.cancel();
-  linger_.cancel();
-  context_.registry.remove(this);
-  spdlog::info("{}: closed", peer_);
 }
 
 // ---- StreamClient

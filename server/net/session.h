@@ -1,7 +1,8 @@
 #pragma once
 // One client connection on its own strand: the handshake, then messages
-// in, frames out. Reads run as a coroutine; writes go through a bounded
-// queue. Any bad input ends the session with an Error message, then a
+// in, frames out. Reads run as a coroutine under deadlines (handshake,
+// whole message, idle); writes go through a bounded queue under a write
+// deadline. Any bad input ends the session with an Error message, then a
 // close; nothing a client sends can throw out of here.
 
 #include <array>
@@ -40,9 +41,13 @@ class Session final : public StreamClient, public std::enable_shared_from_this<S
 
   asio::awaitable<void> run();
   asio::awaitable<void> handshake();
-  asio::awaitable<proto::ClientMessage> readMessage();
+  asio::awaitable<void> authenticate();
+  /// One whole message. After the handshake (`timed`), the message deadline
+  /// runs from its first byte and the idle deadline from its last.
+  asio::awaitable<proto::ClientMessage> readMessage(bool timed);
   asio::awaitable<void> drain();
-  void armHandshakeDeadline();
+  /// Closes the session with Timeout and `text` unless re-armed first.
+  void armDeadline(std::chrono::milliseconds after, std::string text);
 
   // session_handlers.cpp: one per message after the handshake.
   void handle(const proto::ClientMessage& message);
@@ -51,20 +56,28 @@ class Session final : public StreamClient, public std::enable_shared_from_this<S
   void onScene(const proto::SelectScene& m);
   void onAck(const proto::FrameAck& m);
 
-  // The write side and the close sequence (all on the strand).
+  // session_write.cpp: the write side and the close sequence (all on the
+  // strand).
   void send(std::vector<uint8_t> message);
   void writeNext();
+  void armWriteDeadline();
+  /// The client is not reading: nothing more can reach it, close at once.
+  void dropSlowConsumer(const std::string& why);
   void fail(proto::ErrorCode code, uint16_t type, const std::string& text);
   void beginClose();
   void finishWrites();
+  void closeAfter(std::chrono::milliseconds delay);
   void closeNow();
 
   tcp::socket socket_;
   asio::any_io_executor strand_;
   ServerContext& context_;
   StreamState stream_;
-  asio::steady_timer deadline_;  // handshake
-  asio::steady_timer linger_;    // after our last write, before the close
+  asio::steady_timer deadline_;       // handshake, message, idle
+  asio::steady_timer writeDeadline_;  // the write in progress
+  asio::steady_timer linger_;         // the close, once closing
+  uint64_t deadlineArmed_ = 0;        // tells a stale expiry from the current one
+  std::string deadlineText_;
   std::array<uint8_t, proto::kHeaderSize> header_{};
   std::vector<uint8_t> payload_;  // at most the largest client message cap
   std::deque<std::vector<uint8_t>> writes_;
@@ -74,7 +87,8 @@ class Session final : public StreamClient, public std::enable_shared_from_this<S
   bool closing_ = false;
   bool peerDone_ = false;
   bool closed_ = false;
-  std::string peer_;
+  std::string peer_;         // address:port, for the log
+  std::string peerAddress_;  // for the failed-token limit
 };
 
 }  // namespace paprsek::net

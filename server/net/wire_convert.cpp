@@ -6,6 +6,19 @@ namespace {
 Vec3 toVec(const proto::Vec3f& v) { return {v[0], v[1], v[2]}; }
 proto::Vec3f toWire(Vec3 v) { return {v.x, v.y, v.z}; }
 
+SubsampleSettings toSubsample(const proto::SessionSettings& s) {
+  SubsampleSettings r;
+  r.enabled = s.subsample;
+  r.gridWidth = s.gridWidth;
+  r.gridHeight = s.gridHeight;
+  r.depth = s.gridDepth;
+  r.fill = s.fill == proto::UniformFill::Exact ? UniformFill::Exact : UniformFill::Interpolate;
+  r.edge = s.edge == proto::EdgeFill::Trace ? EdgeFill::Trace : EdgeFill::Fill;
+  r.edgeCornerObjectsOnly = s.edgeCornerObjectsOnly;
+  r.contrast = float(s.contrast);
+  return r;
+}
+
 }  // namespace
 
 std::optional<Camera> toCamera(const proto::WireCamera& c, std::string& error) {
@@ -32,6 +45,13 @@ RenderSettings toRenderSettings(const proto::SessionSettings& s, const Scene& sc
   r.samplesPerAxis = s.samplesPerAxis;
   r.shadows = s.shadows;
   r.textures = s.textures;
+  r.scale = s.scale;
+  r.tracer = s.tracer == proto::TracerKind::Reference ? TracerKind::Reference : TracerKind::Fast;
+  r.accel = s.accel == proto::AccelKind::KdTree ? AccelKind::KdTree : AccelKind::Bvh;
+  r.packetWidth = s.packetWidth;
+  r.shadowCache = s.shadowCache;
+  r.shadowVolumes = s.shadowVolumes;
+  r.subsample = toSubsample(s);
   return r;
 }
 

@@ -28,7 +28,8 @@ std::optional<proto::Value> ReceivedFrame::stat(proto::StatKey key) const {
 }
 
 ProbeClient::ProbeClient(const ClientOptions& options, uint16_t version)
-    : connection_(options.host, options.port, options.timeout), autoAck_(options.autoAck) {
+    : connection_(options.host, options.port, options.timeout, options.receiveBuffer),
+      autoAck_(options.autoAck) {
   handshake(options, version);
 }
 
@@ -42,7 +43,7 @@ proto::ServerMessage ProbeClient::expectMessage(Millis timeout, const char* wait
 
 void ProbeClient::handshake(const ClientOptions& options, uint16_t version) {
   auto deadline = Clock::now() + options.timeout;
-  connection_.send(proto::encode(proto::Hello{version, proto::kCapJpeg, options.name}));
+  send(proto::encode(proto::Hello{version, proto::kCapJpeg, options.name}));
   proto::ServerMessage reply = expectMessage(left(deadline), "Welcome");
   if (auto* challenge = std::get_if<proto::AuthChallenge>(&reply)) {
     if (!options.token) throw TokenRequired();
@@ -61,26 +62,31 @@ uint64_t ProbeClient::nowUs() const {
 }
 
 uint32_t ProbeClient::sendCamera(const proto::WireCamera& camera) {
-  connection_.send(proto::encode(proto::SetCamera{++cameraSequence_, nowUs(), camera}));
+  send(proto::encode(proto::SetCamera{++cameraSequence_, nowUs(), camera}));
   return cameraSequence_;
 }
 
 uint32_t ProbeClient::sendSettings(std::vector<proto::SettingEntry> entries) {
-  connection_.send(proto::encode(proto::SetSettings{++settingsSequence_, std::move(entries)}));
+  send(proto::encode(proto::SetSettings{++settingsSequence_, std::move(entries)}));
   return settingsSequence_;
 }
 
-void ProbeClient::selectScene(uint16_t index) {
-  connection_.send(proto::encode(proto::SelectScene{index}));
+void ProbeClient::selectScene(uint16_t index) { send(proto::encode(proto::SelectScene{index})); }
+
+void ProbeClient::ping(uint64_t token) { send(proto::encode(proto::Ping{token})); }
+
+void ProbeClient::ack(uint32_t frameNumber) { send(proto::encode(proto::FrameAck{frameNumber})); }
+
+void ProbeClient::bye() { send(proto::encode(proto::Bye{})); }
+
+void ProbeClient::keepAlive(Millis quiet) {
+  if (Clock::now() - lastSent_ >= quiet) ping(nowUs());
 }
 
-void ProbeClient::ping(uint64_t token) { connection_.send(proto::encode(proto::Ping{token})); }
-
-void ProbeClient::ack(uint32_t frameNumber) {
-  connection_.send(proto::encode(proto::FrameAck{frameNumber}));
+void ProbeClient::send(const std::vector<uint8_t>& message) {
+  connection_.send(message);
+  lastSent_ = Clock::now();
 }
-
-void ProbeClient::bye() { connection_.send(proto::encode(proto::Bye{})); }
 
 std::optional<ReceivedFrame> ProbeClient::nextFrame(Millis timeout) {
   auto deadline = Clock::now() + timeout;

@@ -47,8 +47,9 @@ struct ClientOptions {
   uint16_t port = 0;
   std::optional<std::string> token;
   std::string name = "paprsek-probe";
-  Millis timeout{5000};  // connect and handshake
-  bool autoAck = true;   // ack each frame as soon as it is received
+  Millis timeout{5000};   // connect and handshake
+  bool autoAck = true;    // ack each frame as soon as it is received
+  int receiveBuffer = 0;  // socket receive buffer in bytes; 0: the system's
 };
 
 class ProbeClient {
@@ -67,6 +68,9 @@ class ProbeClient {
   void ping(uint64_t token);
   void ack(uint32_t frameNumber);
   void bye();
+  /// Pings when nothing has been sent for `quiet`, so the server's idle
+  /// timeout does not close a session that only watches.
+  void keepAlive(Millis quiet);
 
   /// The next frame and its Stats; nothing when no frame came in time.
   /// Throws ServerError when the server sends an Error instead.
@@ -82,6 +86,8 @@ class ProbeClient {
   proto::ServerMessage expectMessage(Millis timeout, const char* waitingFor);
   void awaitStats(ReceivedFrame& frame, Millis timeout);
 
+  void send(const std::vector<uint8_t>& message);
+
   Connection connection_;
   proto::Welcome welcome_;
   bool autoAck_;
@@ -89,6 +95,7 @@ class ProbeClient {
   uint32_t settingsSequence_ = 0;
   std::optional<uint32_t> lastTimedCamera_;
   std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point lastSent_ = epoch_;
 };
 
 }  // namespace paprsek::probe

@@ -24,9 +24,12 @@ int remainingMs(Clock::time_point deadline) {
 std::string errnoText(const std::string& what) { return what + ": " + std::strerror(errno); }
 
 /// Connects one address without blocking past the deadline.
-int connectOne(const addrinfo* a, Clock::time_point deadline) {
+int connectOne(const addrinfo* a, Clock::time_point deadline, int receiveBuffer) {
   int fd = ::socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC, a->ai_protocol);
   if (fd < 0) return -1;
+  // Before connect, so the advertised window follows it.
+  if (receiveBuffer > 0)
+    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receiveBuffer, sizeof receiveBuffer);
   int flags = fcntl(fd, F_GETFL, 0);
   fcntl(fd, F_SETFL, flags | O_NONBLOCK);
   int rc = ::connect(fd, a->ai_addr, a->ai_addrlen);
@@ -54,7 +57,7 @@ int connectOne(const addrinfo* a, Clock::time_point deadline) {
 
 }  // namespace
 
-Connection::Connection(const std::string& host, uint16_t port, Millis timeout) {
+Connection::Connection(const std::string& host, uint16_t port, Millis timeout, int receiveBuffer) {
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
   hints.ai_socktype = SOCK_STREAM;
@@ -63,7 +66,8 @@ Connection::Connection(const std::string& host, uint16_t port, Millis timeout) {
   if (int rc = getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found); rc != 0)
     throw ConnectionError(where + ": " + gai_strerror(rc));
   auto deadline = Clock::now() + timeout;
-  for (addrinfo* a = found; a && fd_ < 0; a = a->ai_next) fd_ = connectOne(a, deadline);
+  for (addrinfo* a = found; a && fd_ < 0; a = a->ai_next)
+    fd_ = connectOne(a, deadline, receiveBuffer);
   int saved = errno;
   freeaddrinfo(found);
   errno = saved;

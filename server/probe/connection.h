@@ -26,7 +26,9 @@ class ConnectionError : public std::runtime_error {
 class Connection {
  public:
   /// Throws ConnectionError when the server cannot be reached in time.
-  Connection(const std::string& host, uint16_t port, Millis timeout);
+  /// A `receiveBuffer` (bytes, 0: the system's) set small makes a client
+  /// that stops reading fill up quickly, as the tests need.
+  Connection(const std::string& host, uint16_t port, Millis timeout, int receiveBuffer = 0);
   ~Connection();
   Connection(Connection&& other) noexcept;
   Connection& operator=(Connection&&) = delete;

@@ -93,7 +93,8 @@ json Report::summary() const {
           {"latency_ms", spread(latency)},
           {"bytes_per_frame", spread(bytes)},
           {"render_ms", spread(render)},
-          {"encode_ms", spread(encode)}};
+          {"encode_ms", spread(encode)},
+          {"reconnects", reconnects_}};
 }
 
 json Report::toJson(bool withFrames) const {
@@ -133,6 +134,7 @@ std::string Report::toText() const {
   line("bytes/frame", s["bytes_per_frame"], "");
   line("render", s["render_ms"], " ms");
   line("encode", s["encode_ms"], " ms");
+  if (reconnects_ > 0) out << "reconnects: " << reconnects_ << "\n";
   if (!error_.is_null()) out << "error: " << error_.dump() << "\n";
   return out.str();
 }

@@ -28,6 +28,8 @@ class Report {
   void setWelcome(const proto::Welcome& w) { welcome_ = w; }
   void setError(nlohmann::json error) { error_ = std::move(error); }
   void setElapsed(double seconds) { elapsed_ = seconds; }
+  /// The connection was lost and made again.
+  void addReconnect() { ++reconnects_; }
 
   size_t frames() const { return frames_.size(); }
   nlohmann::json toJson(bool withFrames) const;
@@ -40,6 +42,7 @@ class Report {
   std::optional<proto::Welcome> welcome_;
   nlohmann::json error_;
   double elapsed_ = 0;
+  int reconnects_ = 0;
 };
 
 /// Nearest-rank percentile (p in [0, 100]) of unsorted values; 0 if none.

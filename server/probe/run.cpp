@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
 #include "probe/jpeg_decode.h"
@@ -13,6 +14,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
+
+// A watching probe sends nothing for long stretches: ping this often.
+constexpr Millis kKeepAlive{5000};
 
 uint16_t findScene(const proto::Welcome& w, const std::string& scene) {
   for (size_t i = 0; i < w.scenes.size(); ++i)
@@ -44,21 +48,31 @@ json errorJson(const std::string& kind, const std::string& text) {
   return {{"kind", kind}, {"text", text}};
 }
 
+/// The connection is gone: lost, or the server said it is shutting down.
+bool connectionLost(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const ConnectionError&) {
+    return true;
+  } catch (const ServerError& s) {
+    return s.error.code == proto::ErrorCode::ShuttingDown;
+  } catch (...) {
+    return false;
+  }
+}
+
 class Runner {
  public:
-  Runner(const RunOptions& o, ProbeClient& client, Report& report)
-      : o_(o), client_(client), report_(report) {}
+  Runner(const RunOptions& o, Report& report) : o_(o), report_(report) {}
 
   void run() {
-    const proto::Welcome& w = client_.welcome();
-    uint16_t scene = w.currentScene;
-    if (o_.scene) {
-      scene = findScene(w, *o_.scene);
-      client_.selectScene(scene);
-    }
-    base_ = w.scenes[scene].camera;
-    if (!o_.settings.empty()) client_.sendSettings(o_.settings);
-    ScriptRunner script(o_.script, o_.camera.value_or(scenePose(w.scenes[scene])));
+    client_ = std::make_unique<ProbeClient>(o_.client);
+    report_.setWelcome(client_->welcome());
+    const proto::Welcome& w = client_->welcome();
+    scene_ = o_.scene ? findScene(w, *o_.scene) : w.currentScene;
+    settings_ = o_.settings;
+    setUp(o_.scene.has_value());
+    ScriptRunner script(o_.script, o_.camera.value_or(scenePose(w.scenes[scene_])));
     loop(script);
   }
 
@@ -66,7 +80,38 @@ class Runner {
     if (o_.saveLast && last_) saveFrame(*last_, report_.frames() - 1, o_.outDir);
   }
 
+  void bye() {
+    client_->bye();
+    client_->connection().waitForClose(Millis(1000));
+  }
+
  private:
+  /// Scene and settings for a new connection; the camera follows in loop().
+  void setUp(bool selectScene) {
+    if (selectScene) client_->selectScene(scene_);
+    base_ = client_->welcome().scenes.at(scene_).camera;
+    if (!settings_.empty()) client_->sendSettings(settings_);
+    lastSent_.reset();
+  }
+
+  void reconnect(Clock::time_point stopAt) {
+    auto deadline =
+        std::min(stopAt, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>(*o_.reconnectSeconds)));
+    client_.reset();
+    for (;;) {
+      try {
+        client_ = std::make_unique<ProbeClient>(o_.client);
+        break;
+      } catch (const ConnectionError&) {
+        if (Clock::now() >= deadline) throw;
+        std::this_thread::sleep_for(Millis(100));
+      }
+    }
+    report_.addReconnect();
+    setUp(true);
+  }
+
   bool done(double t, bool scriptFinished) const {
     if (o_.frames && report_.frames() >= *o_.frames) return true;
     if (o_.seconds && t >= *o_.seconds) return true;
@@ -75,12 +120,16 @@ class Runner {
 
   void handleEvents(std::vector<ScriptStep>& events, ScriptRunner& script) {
     for (const ScriptStep& e : events) {
-      if (e.kind == ScriptStep::Kind::Set) client_.sendSettings({*e.setting});
+      if (e.kind == ScriptStep::Kind::Set) {
+        client_->sendSettings({*e.setting});
+        std::erase_if(settings_, [&](const auto& s) { return s.key == e.setting->key; });
+        settings_.push_back(*e.setting);
+      }
       if (e.kind != ScriptStep::Kind::Scene) continue;
-      uint16_t index = findScene(client_.welcome(), e.scene);
-      client_.selectScene(index);
-      base_ = client_.welcome().scenes[index].camera;
-      script.resetPose(scenePose(client_.welcome().scenes[index]));
+      scene_ = findScene(client_->welcome(), e.scene);
+      client_->selectScene(scene_);
+      base_ = client_->welcome().scenes[scene_].camera;
+      script.resetPose(scenePose(client_->welcome().scenes[scene_]));
       lastSent_.reset();  // the new scene's camera goes out at once
     }
     events.clear();
@@ -88,31 +137,43 @@ class Runner {
 
   void loop(ScriptRunner& script) {
     auto start = Clock::now();
-    auto period = std::chrono::duration<double>(1.0 / o_.cameraRate);
-    auto nextCamera = start;
+    auto stopAt = o_.seconds ? start + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(*o_.seconds))
+                             : Clock::time_point::max();
     std::vector<ScriptStep> events;
     for (;;) {
       double t = std::chrono::duration<double>(Clock::now() - start).count();
       ScriptRunner::State state = script.advance(t, events);
-      handleEvents(events, script);
       if (done(t, state.finished)) break;
-      bool changed =
-          !lastSent_ || state.pose.eye != lastSent_->eye || state.pose.target != lastSent_->target;
-      if (changed && Clock::now() >= nextCamera) {
-        client_.sendCamera(wireCamera(state.pose, base_));
-        lastSent_ = state.pose;
-        nextCamera += std::chrono::duration_cast<Clock::duration>(period);
-        if (nextCamera < Clock::now()) nextCamera = Clock::now();
+      try {
+        handleEvents(events, script);
+        step(state);
+      } catch (...) {
+        if (!o_.reconnectSeconds || !connectionLost(std::current_exception())) throw;
+        reconnect(stopAt);
       }
-      auto wait =
-          state.moving ? std::chrono::duration_cast<Millis>(nextCamera - Clock::now()) : Millis(50);
-      receive(std::max(wait, Millis(1)));
     }
     report_.setElapsed(std::chrono::duration<double>(Clock::now() - start).count());
   }
 
+  void step(const ScriptRunner::State& state) {
+    auto period = std::chrono::duration<double>(1.0 / o_.cameraRate);
+    bool changed =
+        !lastSent_ || state.pose.eye != lastSent_->eye || state.pose.target != lastSent_->target;
+    if (changed && Clock::now() >= nextCamera_) {
+      client_->sendCamera(wireCamera(state.pose, base_));
+      lastSent_ = state.pose;
+      nextCamera_ =
+          std::max(nextCamera_ + std::chrono::duration_cast<Clock::duration>(period), Clock::now());
+    }
+    client_->keepAlive(kKeepAlive);
+    auto wait =
+        state.moving ? std::chrono::duration_cast<Millis>(nextCamera_ - Clock::now()) : Millis(50);
+    receive(std::max(wait, Millis(1)));
+  }
+
   void receive(Millis timeout) {
-    auto frame = client_.nextFrame(timeout);
+    auto frame = client_->nextFrame(timeout);
     if (!frame) return;
     size_t index = report_.frames();
     report_.add(*frame);
@@ -122,10 +183,13 @@ class Runner {
   }
 
   const RunOptions& o_;
-  ProbeClient& client_;
   Report& report_;
+  std::unique_ptr<ProbeClient> client_;
+  uint16_t scene_ = 0;
+  std::vector<proto::SettingEntry> settings_;  // all sent so far, newest per key
   proto::WireCamera base_;
   std::optional<Pose> lastSent_;
+  Clock::time_point nextCamera_ = Clock::now();
   std::optional<ReceivedFrame> last_;
 };
 
@@ -134,9 +198,7 @@ class Runner {
 Report runProbe(const RunOptions& options) {
   Report report;
   try {
-    ProbeClient client(options.client);
-    report.setWelcome(client.welcome());
-    Runner runner(options, client, report);
+    Runner runner(options, report);
     try {
       runner.run();
       runner.saveLast();
@@ -144,8 +206,7 @@ Report runProbe(const RunOptions& options) {
       runner.saveLast();
       throw;
     }
-    client.bye();
-    client.connection().waitForClose(Millis(1000));
+    runner.bye();
   } catch (const ServerError& e) {
     report.setError({{"kind", "server"},
                      {"code", int(e.error.code)},

@@ -25,6 +25,9 @@ struct RunOptions {
   std::vector<size_t> save;  // frame indices (arrival order) to save
   bool saveLast = false;
   std::string outDir = ".";
+  /// When the connection is lost (or the server shuts down), keep trying to
+  /// connect again for this many seconds, then carry on where it was.
+  std::optional<double> reconnectSeconds;
 };
 
 /// Runs and reports; failures are in the report's error (and rethrown

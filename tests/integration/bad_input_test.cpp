@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "harness.h"
 #include "protocol/wire_writer.h"
@@ -61,8 +62,11 @@ void PrintTo(const BadInput& input, std::ostream* out) { *out << input.name; }
 
 std::vector<BadInput> cases() {
   float nan = std::nanf("");
-  proto::WireCamera nanEye, fov0, fov180, zeroForward;
+  float inf = std::numeric_limits<float>::infinity();
+  proto::WireCamera nanEye, infUp, fovNegative, fov0, fov180, zeroForward;
   nanEye.eye[0] = nan;
+  infUp.up[1] = inf;
+  fovNegative.fovY = -30;
   fov0.fovY = 0;
   fov180.fovY = 180;
   zeroForward.forward = {0, 0, 0};
@@ -87,6 +91,8 @@ std::vector<BadInput> cases() {
        ErrorCode::Oversized, "FrameAck: payload length 6 over the cap of 4"},
       {"NanCamera", camera(nanEye), ErrorCode::InvalidValue,
        "SetCamera: camera: eye is not finite"},
+      {"InfUp", camera(infUp), ErrorCode::InvalidValue, "SetCamera: camera: up is not finite"},
+      {"FovNegative", camera(fovNegative), ErrorCode::InvalidValue, "fov must be in (0, 180)"},
       {"FovZero", camera(fov0), ErrorCode::InvalidValue,
        "SetCamera: camera: fov must be in (0, 180)"},
       {"Fov180", camera(fov180), ErrorCode::InvalidValue, "fov must be in (0, 180)"},
@@ -96,7 +102,7 @@ std::vector<BadInput> cases() {
       {"SizeOverCap", settings(SettingKey::Height, int64_t(5000)), ErrorCode::InvalidValue,
        "SetSettings: height: expected 1..4096, got 5000"},
       {"BadEnum", settings(SettingKey::StreamMode, int64_t(7)), ErrorCode::InvalidValue,
-       "SetSettings: stream_mode: expected 0..1, got 7"},
+       "SetSettings: stream_mode: expected 0..1 (jpeg, grid), got 7"},
       {"WrongValueType", settings(SettingKey::Shadows, 1.0), ErrorCode::InvalidValue,
        "SetSettings: shadows: expected a bool, got a float"},
       {"UnknownSetting", unknownSetting(), ErrorCode::InvalidValue,

@@ -127,20 +127,24 @@ std::string ChildProcess::stderrText() const {
   return s.str();
 }
 
-ServerProcess::ServerProcess(const std::vector<std::string>& args)
-    : process_(PAPRSEK_SERVER_BIN, [&] {
-        std::vector<std::string> all{
-            "--port",      "0",    "--threads", "2",
-            "--log-level", "warn", "--scenes",  PAPRSEK_SOURCE_DIR "/scenes"};
-        all.insert(all.end(), args.begin(), args.end());
-        return all;
-      }()) {
-  std::string line = process_.readLine(Millis(15000));
+std::vector<std::string> serverArgs(uint16_t port, const std::vector<std::string>& extra) {
+  std::vector<std::string> all{
+      "--port",   std::to_string(port),        "--threads", "2", "--log-level", "warn",
+      "--scenes", PAPRSEK_SOURCE_DIR "/scenes"};
+  all.insert(all.end(), extra.begin(), extra.end());
+  return all;
+}
+
+uint16_t listeningPort(ChildProcess& server) {
+  std::string line = server.readLine(Millis(15000));
   auto colon = line.rfind(':');
   if (line.rfind("listening on ", 0) != 0 || colon == std::string::npos)
-    throw std::runtime_error("server did not start: '" + line + "'\n" + process_.stderrText());
-  port_ = uint16_t(std::stoi(line.substr(colon + 1)));
+    throw std::runtime_error("server did not start: '" + line + "'\n" + server.stderrText());
+  return uint16_t(std::stoi(line.substr(colon + 1)));
 }
+
+ServerProcess::ServerProcess(const std::vector<std::string>& args, uint16_t port)
+    : process_(PAPRSEK_SERVER_BIN, serverArgs(port, args)), port_(listeningPort(process_)) {}
 
 ServerProcess::~ServerProcess() {
   int status = stop();
@@ -164,6 +168,13 @@ ProbeRun runProbe(uint16_t port, const std::vector<std::string>& args, Millis ti
   run.exitCode = probe.wait(Millis(2000));
   run.errors = probe.stderrText();
   return run;
+}
+
+long residentKiB(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
 }
 
 }  // namespace paprsek::test

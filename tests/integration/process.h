@@ -32,6 +32,7 @@ class ChildProcess {
   /// `timeout` (it is then killed). A death by signal N gives 128 + N.
   int wait(Millis timeout);
   std::string stderrText() const;
+  pid_t pid() const { return pid_; }
 
  private:
   pid_t pid_ = -1;
@@ -48,7 +49,7 @@ class ChildProcess {
 /// sanitizer reported anything.
 class ServerProcess {
  public:
-  explicit ServerProcess(const std::vector<std::string>& args = {});
+  explicit ServerProcess(const std::vector<std::string>& args = {}, uint16_t port = 0);
   ~ServerProcess();
   uint16_t port() const { return port_; }
   ChildProcess& process() { return process_; }
@@ -60,6 +61,11 @@ class ServerProcess {
   uint16_t port_ = 0;
 };
 
+/// The arguments ServerProcess starts paprsek-server with.
+std::vector<std::string> serverArgs(uint16_t port, const std::vector<std::string>& extra);
+/// Waits for a starting server's "listening on ADDRESS:PORT" line; the port.
+uint16_t listeningPort(ChildProcess& server);
+
 struct ProbeRun {
   int exitCode = -1;
   std::string output;
@@ -69,5 +75,9 @@ struct ProbeRun {
 /// Runs paprsek-probe --port PORT `args` to completion.
 ProbeRun runProbe(uint16_t port, const std::vector<std::string>& args,
                   Millis timeout = Millis(30000));
+
+/// A process's resident memory (VmRSS in /proc/PID/status) in KiB; -1 if
+/// it cannot be read.
+long residentKiB(pid_t pid);
 
 }  // namespace paprsek::test

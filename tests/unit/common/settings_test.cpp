@@ -79,7 +79,49 @@ TEST(Settings, SizeZeroAndOverTheCapAreRefused) {
 
 TEST(Settings, BadEnumIsRefused) {
   EXPECT_EQ(entriesError({{SettingKey::StreamMode, int64_t(7)}}),
-            "SetSettings: stream_mode: expected 0..1, got 7");
+            "SetSettings: stream_mode: expected 0..1 (jpeg, grid), got 7");
+  EXPECT_EQ(entriesError({{SettingKey::Accel, int64_t(2)}}),
+            "SetSettings: accel: expected 0..1 (bvh, kdtree), got 2");
+  EXPECT_EQ(entriesError({{SettingKey::Fill, int64_t(-1)}}),
+            "SetSettings: fill: expected 0..1 (exact, interpolate), got -1");
+}
+
+TEST(Settings, ValuesOutsideTheirFewAreRefused) {
+  EXPECT_EQ(entriesError({{SettingKey::PacketWidth, int64_t(3)}}),
+            "SetSettings: packet_width: expected one of 1, 4, 8, 16, got 3");
+  EXPECT_EQ(entriesError({{SettingKey::Scale, int64_t(3)}}),
+            "SetSettings: scale: expected one of 1, 2, 4, got 3");
+  EXPECT_NE(entriesError({{SettingKey::Scale, int64_t(8)}}), "");
+  for (int64_t w : {1, 4, 8, 16}) EXPECT_EQ(entriesError({{SettingKey::PacketWidth, w}}), "");
+  for (int64_t s : {1, 2, 4}) EXPECT_EQ(entriesError({{SettingKey::Scale, s}}), "");
+}
+
+TEST(Settings, SubsamplingRanges) {
+  EXPECT_EQ(entriesError({{SettingKey::GridWidth, int64_t(0)}}),
+            "SetSettings: grid_width: expected 1..2048, got 0");
+  EXPECT_NE(entriesError({{SettingKey::GridHeight, int64_t(2049)}}), "");
+  EXPECT_NE(entriesError({{SettingKey::GridDepth, int64_t(13)}}), "");
+  EXPECT_EQ(entriesError({{SettingKey::GridDepth, int64_t(0)}}), "");
+  EXPECT_EQ(entriesError({{SettingKey::Contrast, 1.5}}),
+            "SetSettings: contrast: expected 0..1, got 1.5");
+  EXPECT_NE(entriesError({{SettingKey::Contrast, -0.1}}), "");
+  EXPECT_EQ(entriesError({{SettingKey::Contrast, 0.0}}), "");
+  EXPECT_EQ(entriesError({{SettingKey::Contrast, int64_t(1)}}),
+            "SetSettings: contrast: expected a float, got a int");
+}
+
+TEST(Settings, EveryKeyRoundTripsAtBothEndsOfItsRange) {
+  for (const SettingInfo& info : settingTable()) {
+    std::vector<Value> values;
+    if (info.type == ValueType::Bool) values = {false, true};
+    if (info.type == ValueType::Int) values = {int64_t(info.min), int64_t(info.max)};
+    if (info.type == ValueType::Float) values = {info.min, info.max};
+    for (const Value& v : values) {
+      SetSettings m{7, {{info.key, v}}};
+      auto decoded = decodeClientMessage(MessageType::SetSettings, payloadOf(encode(m)));
+      EXPECT_EQ(std::get<SetSettings>(decoded), m) << info.name;
+    }
+  }
 }
 
 TEST(Settings, OtherRanges) {
@@ -134,17 +176,76 @@ TEST(Settings, ApplyChangesOnlyTheGivenKeys) {
   EXPECT_FALSE(s.maxDepth);
 }
 
+TEST(Settings, ApplyReachesEveryRendererTechnique) {
+  SessionSettings s;
+  for (const char* text : {"scale=2", "tracer=reference", "accel=kdtree", "packet_width=4",
+                           "shadow_cache=on", "shadow_volumes=off", "subsample=on", "grid_width=40",
+                           "grid_height=30", "grid_depth=3", "fill=exact", "edge=fill",
+                           "edge_corner_objects_only=true", "contrast=0.25", "stream_mode=grid"})
+    applySetting(s, parseSettingText(text));
+  EXPECT_EQ(s.scale, 2);
+  EXPECT_EQ(s.tracer, TracerKind::Reference);
+  EXPECT_EQ(s.accel, AccelKind::KdTree);
+  EXPECT_EQ(s.packetWidth, 4);
+  EXPECT_TRUE(s.shadowCache);
+  EXPECT_FALSE(s.shadowVolumes);
+  EXPECT_TRUE(s.subsample);
+  EXPECT_EQ(s.gridWidth, 40);
+  EXPECT_EQ(s.gridHeight, 30);
+  EXPECT_EQ(s.gridDepth, 3);
+  EXPECT_EQ(s.fill, UniformFill::Exact);
+  EXPECT_EQ(s.edge, EdgeFill::Fill);
+  EXPECT_TRUE(s.edgeCornerObjectsOnly);
+  EXPECT_DOUBLE_EQ(s.contrast, 0.25);
+  EXPECT_EQ(s.streamMode, StreamMode::Grid);
+  EXPECT_EQ(s.width, SessionSettings{}.width);  // untouched
+}
+
+TEST(Settings, AnimationTimeIsAnActionNotState) {
+  SessionSettings s;
+  applySetting(s, {SettingKey::AnimationTime, 3.0});
+  EXPECT_EQ(s, SessionSettings{});
+}
+
 TEST(Settings, ParseText) {
   EXPECT_EQ(parseSettingText("width=320"), (SettingEntry{SettingKey::Width, int64_t(320)}));
   EXPECT_EQ(parseSettingText("shadows=off"), (SettingEntry{SettingKey::Shadows, false}));
   EXPECT_EQ(parseSettingText("stream_mode=jpeg"),
             (SettingEntry{SettingKey::StreamMode, int64_t(0)}));
   EXPECT_EQ(parseSettingText("animation_time=2.5"), (SettingEntry{SettingKey::AnimationTime, 2.5}));
+  EXPECT_EQ(parseSettingText("stream_mode=grid"),
+            (SettingEntry{SettingKey::StreamMode, int64_t(1)}));
+  EXPECT_EQ(parseSettingText("accel=kdtree"), (SettingEntry{SettingKey::Accel, int64_t(1)}));
+  EXPECT_EQ(parseSettingText("accel=0"), (SettingEntry{SettingKey::Accel, int64_t(0)}));
+  EXPECT_EQ(parseSettingText("tracer=reference"), (SettingEntry{SettingKey::Tracer, int64_t(0)}));
+  EXPECT_EQ(parseSettingText("edge=trace"), (SettingEntry{SettingKey::Edge, int64_t(0)}));
+  EXPECT_EQ(parseSettingText("packet_width=8"),
+            (SettingEntry{SettingKey::PacketWidth, int64_t(8)}));
   EXPECT_THROW(parseSettingText("width"), std::invalid_argument);
   EXPECT_THROW(parseSettingText("colour=red"), std::invalid_argument);
   EXPECT_THROW(parseSettingText("width=wide"), std::invalid_argument);
   EXPECT_THROW(parseSettingText("width=0"), std::invalid_argument);
   EXPECT_THROW(parseSettingText("shadows=maybe"), std::invalid_argument);
+  EXPECT_THROW(parseSettingText("packet_width=5"), std::invalid_argument);
+}
+
+TEST(Settings, UnknownNameOfANamedValueListsTheNames) {
+  try {
+    parseSettingText("accel=octree");
+    FAIL() << "accepted accel=octree";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "accel: 'octree' is not 0..1 (bvh, kdtree) nor an integer");
+  }
+}
+
+TEST(Settings, CountOfAllOnesIsRefusedBeforeReadingEntries) {
+  std::vector<uint8_t> p;
+  WireWriter w(p);
+  w.u32(1);
+  w.u16(0xFFFF);
+  ErrorCode code{};
+  EXPECT_EQ(settingsError(p, &code), "SetSettings: 65535 entries over the limit of 64");
+  EXPECT_EQ(code, ErrorCode::Malformed);
 }
 
 }  // namespace
