@@ -1,0 +1,52 @@
+#pragma once
+// Guarded decoding of received JPEG frames. TurboJPEG 2.1 has no pixel or
+// memory limits of its own, so every frame is checked before it is
+// decoded: the header must announce the frame's own size (and stay within
+// the cap), the image must be baseline, and decoding stops at the first
+// warning and after a bounded number of scans.
+
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+
+namespace paprsek::client {
+
+/// A JPEG that was refused; what() names what was wrong.
+class JpegRejected : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// True when the first frame marker (SOFn) is baseline (SOF0).
+bool isBaselineJpeg(std::span<const uint8_t> jpeg);
+
+/// 4 bytes per pixel, B, G, R, unused: the layout OpenGL uploads fastest.
+inline constexpr int kDecodedPixelSize = 4;
+
+/// Bottom up is OpenGL's order: a texture of it needs no flip to draw.
+enum class RowOrder { TopDown, BottomUp };
+
+class JpegDecoder {
+ public:
+  /// `maxDimension` caps width and height whatever the frame header says.
+  explicit JpegDecoder(int maxDimension = 4096);
+  ~JpegDecoder();
+  JpegDecoder(const JpegDecoder&) = delete;
+  JpegDecoder& operator=(const JpegDecoder&) = delete;
+
+  /// Reads the header only; throws JpegRejected unless the JPEG is a
+  /// baseline width x height image within the cap.
+  void check(std::span<const uint8_t> jpeg, int width, int height) const;
+
+  /// check(), then decodes into `out` (width * height * kDecodedPixelSize
+  /// bytes, rows in `order`). Throws JpegRejected; `out` may then hold a
+  /// partial picture.
+  void decode(std::span<const uint8_t> jpeg, int width, int height, std::span<uint8_t> out,
+              RowOrder order = RowOrder::TopDown);
+
+ private:
+  void* handle_;  // one TurboJPEG decompressor, reused (creating one costs ~2 ms)
+  int maxDimension_;
+};
+
+}  // namespace paprsek::client

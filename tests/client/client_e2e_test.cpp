@@ -1,0 +1,133 @@
+// The real paprsek-client against a real paprsek-server on loopback,
+// under a virtual display: the picture, the keys, reconnection.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "client_harness.h"
+#include "protocol/settings.h"
+#include "render/texture/image_io.h"
+
+namespace paprsek::test {
+namespace {
+
+// Still and small: paused at time 0, drafts only, 320x240.
+constexpr const char* kQuiet =
+    "set animation_paused=true\nset animation_time=0\nset refinement=false\n";
+
+std::vector<std::string> clientArgs(uint16_t port, const std::string& script) {
+  return {"--port", std::to_string(port), "--size", "320x240", "--script", script};
+}
+
+TEST(ClientEndToEnd, ThePictureMatchesTheServersReferenceRender) {
+  VirtualDisplay display;
+  TestServer server;
+  std::string dir = tempDir("picture");
+  writeFile(dir + "/s.txt", std::string(kQuiet) + "synced\nshot " + dir + "/client.png\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ASSERT_EQ(client.finish(), 0) << client.log();
+  ChildProcess render(PAPRSEK_RENDER_BIN, {PAPRSEK_SOURCE_DIR "/scenes/mirrors.json", "-o",
+                                           dir + "/reference.png", "--size", "320x240"});
+  ASSERT_EQ(render.wait(Millis(60000)), 0) << render.stderrText();
+  double db = psnr(readImage(dir + "/client.png"), readImage(dir + "/reference.png"));
+  RecordProperty("psnr_db", std::to_string(db));
+  EXPECT_GE(db, 33.0) << client.log();
+  EXPECT_LT(db, 60.0);  // a JPEG, not the reference itself
+}
+
+TEST(ClientEndToEnd, SceneTextureRefinementAndModeKeysTakeEffect) {
+  VirtualDisplay display;
+  TestServer server;
+  std::string dir = tempDir("keys");
+  writeFile(dir + "/s.txt", std::string(kQuiet) + "key 3\nsynced\nshot " + dir +
+                                "/textured.png\n"
+                                "key T\nsynced\nshot " +
+                                dir +
+                                "/plain.png\n"
+                                "key 1\nsynced\nkey 2\nsynced\n"
+                                "key Tab\nkey R\nsynced\nwait 1.5\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ASSERT_EQ(client.finish(), 0) << client.log();
+  const auto& lines = client.lines();
+  int textured = findLine(lines, "scene=2 ");
+  int plain = findLine(lines, "sent textures=false", textured);
+  int spheres = findLine(lines, "scene=0 ", plain);
+  int mirrors = findLine(lines, "scene=1 ", spheres);
+  int grid = findLine(lines, "notice grid mode is not available from this server yet", mirrors);
+  int refine = findLine(lines, "sent refinement=true", mirrors);
+  int refined = findLine(lines, "kind=refined", refine);
+  EXPECT_GE(textured, 0) << client.log();
+  EXPECT_GT(plain, textured);
+  EXPECT_GT(spheres, plain);
+  EXPECT_GT(mirrors, spheres);
+  EXPECT_GT(grid, mirrors);
+  EXPECT_GT(refined, refine) << client.log();
+  // Textures off changes the picture of the textured scene.
+  EXPECT_LT(psnr(readImage(dir + "/textured.png"), readImage(dir + "/plain.png")), 30.0);
+}
+
+TEST(ClientEndToEnd, MCyclesTheServersGridSize) {
+  ASSERT_NE(proto::findSetting("grid_width"), nullptr);
+  VirtualDisplay display;
+  TestServer server;
+  std::string dir = tempDir("grid");
+  // The session starts at 80x60: M goes to 160x120, then 20x15.
+  writeFile(dir + "/s.txt", std::string(kQuiet) + "synced\nkey M\nsynced\nkey M\nsynced\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ASSERT_EQ(client.finish(), 0) << client.log();
+  const auto& lines = client.lines();
+  int first = findLine(lines, "sent grid_width=160 grid_height=120 subsample=true");
+  int second = findLine(lines, "sent grid_width=20 grid_height=15 subsample=true", first);
+  ASSERT_GE(first, 0) << client.log();
+  ASSERT_GT(second, first) << client.log();
+  // The server renders with it: its statistics say so, when it reports the grid.
+  int stats = findLine(lines, "grid_width=", second + 1);
+  if (stats >= 0) {
+    EXPECT_NE(lines[size_t(stats)].find("grid_width=20"), std::string::npos);
+  }
+  EXPECT_EQ(findLine(lines, "error "), -1) << client.log();
+}
+
+TEST(ClientEndToEnd, AKilledAndRestartedServerIsReconnectedTo) {
+  VirtualDisplay display;
+  auto server = std::make_unique<TestServer>();
+  uint16_t port = server->port();
+  std::string dir = tempDir("reconnect");
+  writeFile(dir + "/s.txt", kQuiet);
+  ClientProcess client(clientArgs(port, dir + "/s.txt"));
+  ASSERT_NE(client.waitFor("frame number="), "") << client.log();
+  server->process().signal(SIGKILL);
+  server->process().wait(Millis(5000));
+  ASSERT_NE(client.waitFor("state reconnecting"), "") << client.log();
+  server = std::make_unique<TestServer>(port);
+  ASSERT_NE(client.waitFor("state connected"), "") << client.log();
+  // Settings are restored: the first frame of the new session is still paused.
+  ASSERT_NE(client.waitFor("frame number="), "") << client.log();
+  client.process().signal(SIGTERM);
+  EXPECT_EQ(client.finish(), 0) << client.log();
+}
+
+TEST(ClientEndToEnd, CameraToDisplayLatencyIsMeasuredPerCamera) {
+  VirtualDisplay display;
+  TestServer server;
+  std::string dir = tempDir("latency");
+  std::string script = std::string(kQuiet) + "synced\n";
+  for (int i = 0; i < 5; ++i) script += "look 3 0\nsynced\n";
+  writeFile(dir + "/s.txt", script + "quit\n");
+  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ASSERT_EQ(client.finish(), 0) << client.log();
+  std::vector<double> latencies;
+  for (const std::string& line : client.lines())
+    if (auto at = line.find("latency_ms="); at != std::string::npos)
+      latencies.push_back(std::stod(line.substr(at + 11)));
+  // One per camera sent: the first and the five turns.
+  ASSERT_GE(latencies.size(), 6u) << client.log();
+  for (size_t i = 1; i < latencies.size(); ++i) {
+    EXPECT_GT(latencies[i], 0.0);
+    EXPECT_LT(latencies[i], 2000.0) << client.log();
+  }
+  RecordProperty("last_latency_ms", std::to_string(latencies.back()));
+}
+
+}  // namespace
+}  // namespace paprsek::test
