@@ -70,17 +70,6 @@ void reconstructCell(const GridFrame& grid, const Cell& cell, const TextureSourc
   }
 }
 
-std::vector<size_t> tracedOffsets(const GridFrame& grid) {
-  std::vector<size_t> offsets(grid.cells.size(), 0);
-  size_t at = 0;
-  for (size_t i = 0; i < grid.cells.size(); ++i) {
-    if (grid.cells[i].fill != CellFill::Traced) continue;
-    offsets[i] = at;
-    at += size_t(cellBox(grid, grid.cells[i]).pixelCount()) * 3;
-  }
-  return offsets;
-}
-
 void reconstruct(const GridFrame& grid, const TextureSource* textures,
                  std::vector<uint8_t>& image) {
   if (auto error = validate(grid)) throw std::invalid_argument("grid: " + *error);

@@ -46,10 +46,6 @@ void reconstructCell(const GridFrame& grid, const Cell& cell, const TextureSourc
 /// or when it is inconsistent (see validate()).
 void reconstruct(const GridFrame& grid, const TextureSource* textures, std::vector<uint8_t>& image);
 
-/// Byte offset of each cell's traced pixels in grid.tracedPixels (0 for
-/// cells that are not Traced).
-std::vector<size_t> tracedOffsets(const GridFrame& grid);
-
 /// Draws each leaf cell's outline (top and left edges) in a colour by its
 /// fill, the thesis's grid view, on the displayed RGB8 image of
 /// width x height (the traced image shown grid.scale times larger).

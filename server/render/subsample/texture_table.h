@@ -17,8 +17,6 @@ class TextureTable final : public grid::TextureSource {
 
   /// The texture's index, or -1 for an untextured material.
   int32_t id(const Material& m) const;
-  const Texture& texture(int32_t id) const { return *textures_[size_t(id)]; }
-  size_t size() const { return textures_.size(); }
   grid::Rgb sample(int32_t id, float u, float v) const override;
 
  private:
