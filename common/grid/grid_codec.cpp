@@ -1,7 +1,5 @@
 #include "grid/grid_codec.h"
 
-#include <zstd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -9,6 +7,7 @@
 
 #include "grid/canonical_order.h"
 #include "grid/validate.h"
+#include "grid/zstd_frame.h"
 
 namespace paprsek::grid {
 namespace {
@@ -103,29 +102,6 @@ void readColors(Reader& r, std::vector<Sample>& samples, Rgb Sample::*field, boo
   }
 }
 
-std::vector<uint8_t> compress(const std::vector<uint8_t>& raw) {
-  std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
-  const size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), 3);
-  if (ZSTD_isError(n)) throw GridCodecError(std::string("grid: zstd: ") + ZSTD_getErrorName(n));
-  out.resize(n);
-  return out;
-}
-
-std::vector<uint8_t> decompress(std::span<const uint8_t> in) {
-  const unsigned long long size = ZSTD_getFrameContentSize(in.data(), in.size());
-  if (size == ZSTD_CONTENTSIZE_ERROR) throw GridCodecError("grid: not a zstd frame");
-  if (size == ZSTD_CONTENTSIZE_UNKNOWN) throw GridCodecError("grid: zstd frame without a size");
-  if (size > kMaxDecodedGridBytes)
-    throw GridCodecError("grid: " + std::to_string(size) + " bytes decoded exceed the limit of " +
-                         std::to_string(kMaxDecodedGridBytes));
-  std::vector<uint8_t> out(size);
-  const size_t n = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
-  if (ZSTD_isError(n) || n != size)
-    throw GridCodecError(std::string("grid: zstd: ") +
-                         (ZSTD_isError(n) ? ZSTD_getErrorName(n) : "short frame"));
-  return out;
-}
-
 }  // namespace
 
 float quantizeChannel(float c) {
@@ -169,11 +145,11 @@ std::vector<uint8_t> encodeGrid(const GridFrame& g) {
   writeColors(w, g.samples, &Sample::modulate, true);
   writeColors(w, g.samples, &Sample::add, true);
   w.bytes(g.tracedPixels);
-  return compress(w.data());
+  return zstdCompress(w.data(), "grid");
 }
 
 GridFrame decodeGrid(std::span<const uint8_t> bytes) {
-  const std::vector<uint8_t> raw = decompress(bytes);
+  const std::vector<uint8_t> raw = zstdDecompress(bytes, kMaxDecodedGridBytes, "grid");
   Reader r(raw);
   for (uint8_t b : kMagic)
     if (r.u8() != b) throw GridCodecError("grid: bad magic");

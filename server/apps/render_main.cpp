@@ -14,9 +14,11 @@
 
 #include "grid/reconstruct.h"
 #include "render/core/renderer.h"
+#include "render/scene/scene_loader.h"
+#include "render/subsample/grid_export.h"
 #include "render/subsample/missed_objects.h"
 #include "render/subsample/quality.h"
-#include "render/scene/scene_loader.h"
+#include "render/subsample/texture_bake.h"
 #include "render/texture/image_io.h"
 
 namespace {
@@ -44,6 +46,8 @@ struct Options {
   SubsampleSettings subsample;
   bool gridOverlay = false;
   bool compareFull = false;
+  std::string saveGrid;  // directory for the grid's files (grid_export.h)
+  int bakeSide = kBakedTextureSide;
 };
 
 /// Parses "WxH"; throws CLI::ValidationError naming the flag.
@@ -118,11 +122,11 @@ void compareWithFull(Renderer& renderer, const FrameRequest& request, const Fram
   size_t missed = missedObjects(renderer.objectIds(full, pool), sub.grid,
                                 [&](uint32_t i) { return sampler.sampleObject(i); });
   std::cout << "compare with full quality:\n"
-            << "  psnr_db " << psnr(a, b) << "\n  ssim " << ssim(a, b)
-            << "\n  pixels_identical " << fractionWithin(a, b, 0)
-            << "\n  pixels_within_1 " << fractionWithin(a, b, 1) << "\n  objects_missed " << missed
-            << "\n  subsampled_ms " << subStats.totalMs << "\n  full_ms " << fullStats.totalMs
-            << "\n  speedup " << fullStats.totalMs / subStats.totalMs << "\n";
+            << "  psnr_db " << psnr(a, b) << "\n  ssim " << ssim(a, b) << "\n  pixels_identical "
+            << fractionWithin(a, b, 0) << "\n  pixels_within_1 " << fractionWithin(a, b, 1)
+            << "\n  objects_missed " << missed << "\n  subsampled_ms " << subStats.totalMs
+            << "\n  full_ms " << fullStats.totalMs << "\n  speedup "
+            << fullStats.totalMs / subStats.totalMs << "\n";
 }
 
 int run(const Options& o) {
@@ -143,16 +147,18 @@ int run(const Options& o) {
     s.subsample.enabled = true;
     std::tie(s.subsample.gridWidth, s.subsample.gridHeight) = parseSize(o.grid, "--grid");
   }
-  if ((o.gridOverlay || o.compareFull) && !s.subsample.enabled)
-    throw CLI::ValidationError("--grid-overlay/--compare-full", "need --grid WxH");
+  if ((o.gridOverlay || o.compareFull || !o.saveGrid.empty()) && !s.subsample.enabled)
+    throw CLI::ValidationError("--grid-overlay/--compare-full/--save-grid", "need --grid WxH");
   if (auto error = s.validate()) throw CLI::ValidationError("settings", *error);
 
   auto pool = makeThreadPool(o.threads);
   Renderer renderer(scene);
   FrameBuffers out;
   FrameStats stats = renderWithProgress(renderer, request, out, *pool);
-  if (o.gridOverlay) grid::drawCellOutlines(out.grid, out.image.pixels.data(), out.image.width,
-                                            out.image.height);
+  if (!o.saveGrid.empty())
+    saveGridFiles(o.saveGrid, out.grid, sceneTextureBitmaps(*scene, o.bakeSide));
+  if (o.gridOverlay)
+    grid::drawCellOutlines(out.grid, out.image.pixels.data(), out.image.width, out.image.height);
   writePng(o.output, out.image);
   if (o.stats)
     std::cout << stats.toJson() << "\n";
@@ -167,11 +173,13 @@ void addSubsampleOptions(CLI::App& app, Options& o) {
   app.add_option("--scale", o.scale, "Pixel size: trace every Nth pixel and show it as N x N")
       ->check(CLI::IsMember({1, 2, 4}))
       ->capture_default_str();
-  app.add_option("--grid", o.grid, "Adaptive subsampling with a base grid of WxH cells, e.g. 80x60");
+  app.add_option("--grid", o.grid,
+                 "Adaptive subsampling with a base grid of WxH cells, e.g. 80x60");
   app.add_option("--grid-depth", s.depth, "Splits allowed below a base cell")
       ->check(CLI::Range(0, SubsampleSettings::kMaxGridDepth))
       ->capture_default_str();
-  app.add_option("--fill", s.fill, "Uniform cells: exact (trace against their object) or interpolate")
+  app.add_option("--fill", s.fill,
+                 "Uniform cells: exact (trace against their object) or interpolate")
       ->transform(CLI::CheckedTransformer(std::map<std::string, UniformFill>{
           {"exact", UniformFill::Exact}, {"interpolate", UniformFill::Interpolate}}))
       ->default_str("interpolate");
@@ -188,6 +196,12 @@ void addSubsampleOptions(CLI::App& app, Options& o) {
   app.add_flag("--grid-overlay", o.gridOverlay, "Draw the grid's cells over the image");
   app.add_flag("--compare-full", o.compareFull,
                "Also render at full quality and print PSNR, SSIM, objects missed and speed-up");
+  app.add_option("--save-grid", o.saveGrid,
+                 "Write the grid, its textures and its reconstruction into this directory");
+  app.add_option("--bake-side", o.bakeSide,
+                 "Texels a side of procedural textures baked for --save-grid")
+      ->check(CLI::Range(1, grid::kMaxTextureSide))
+      ->capture_default_str();
 }
 
 }  // namespace

@@ -18,6 +18,8 @@ class TextureTable final : public grid::TextureSource {
   /// The texture's index, or -1 for an untextured material.
   int32_t id(const Material& m) const;
   grid::Rgb sample(int32_t id, float u, float v) const override;
+  /// The textures by id.
+  const std::vector<const Texture*>& textures() const { return textures_; }
 
  private:
   std::vector<const Texture*> textures_;

@@ -85,6 +85,9 @@ float turbulence(Vec2 p, int octaves, uint32_t seed) {
 
 CheckerTexture::CheckerTexture(Color a, Color b, float checks) : a_(a), b_(b), checks_(checks) {}
 
+// Two checks along u (or v) shift both floors by two: the same parity.
+float CheckerTexture::period() const { return checks_ > 0 ? 2.0f / checks_ : 0.0f; }
+
 Color CheckerTexture::sample(Vec2 uv) const {
   double s = std::floor(double(uv.x * checks_)) + std::floor(double(uv.y * checks_));
   if (!std::isfinite(s)) return a_;

@@ -18,6 +18,10 @@ class Texture {
  public:
   virtual ~Texture() = default;
   virtual Color sample(Vec2 uv) const = 0;
+  /// The smallest p > 0 with sample(uv) == sample(uv + (p, 0)) ==
+  /// sample(uv + (0, p)) everywhere, or 0 when the texture does not repeat:
+  /// how much texture space a baked bitmap of it must cover to repeat.
+  virtual float period() const { return 0.0f; }
 };
 
 enum class WrapMode { Repeat, Clamp };
@@ -26,7 +30,8 @@ enum class WrapMode { Repeat, Clamp };
 class ImageTexture final : public Texture {
  public:
   enum class Filter { Bilinear, Nearest };
-  ImageTexture(std::shared_ptr<const Image8> image, WrapMode wrap, Filter filter = Filter::Bilinear);
+  ImageTexture(std::shared_ptr<const Image8> image, WrapMode wrap,
+               Filter filter = Filter::Bilinear);
   Color sample(Vec2 uv) const override;
   const Image8& image() const { return *image_; }
   WrapMode wrap() const { return wrap_; }
@@ -43,6 +48,7 @@ class CheckerTexture final : public Texture {
  public:
   CheckerTexture(Color a, Color b, float checks);
   Color sample(Vec2 uv) const override;
+  float period() const override;
 
  private:
   Color a_, b_;

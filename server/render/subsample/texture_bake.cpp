@@ -1,0 +1,43 @@
+#include "render/subsample/texture_bake.h"
+
+#include <tbb/parallel_for.h>
+
+#include "render/subsample/texture_table.h"
+
+namespace paprsek {
+namespace {
+
+grid::TextureBitmap fromImage(const ImageTexture& t) {
+  const Image8& image = t.image();
+  return {image.width, image.height, t.wrap() == WrapMode::Repeat, 1.0f, image.pixels};
+}
+
+grid::TextureBitmap bakeProcedural(const Texture& t, int side) {
+  const float period = t.period();
+  grid::TextureBitmap b{side, side, period > 0, period > 0 ? period : 1.0f,
+                        std::vector<uint8_t>(size_t(side) * size_t(side) * 3)};
+  // Texel (i, j), j from the bottom, is row side - 1 - j of the bitmap.
+  tbb::parallel_for(0, side, [&](int row) {
+    const float v = (float(side - 1 - row) + 0.5f) / float(side) * b.period;
+    uint8_t* out = &b.rgb[size_t(row) * size_t(side) * 3];
+    for (int i = 0; i < side; ++i, out += 3)
+      storeColor(out, t.sample({(float(i) + 0.5f) / float(side) * b.period, v}));
+  });
+  return b;
+}
+
+}  // namespace
+
+grid::TextureBitmap bakeTexture(const Texture& texture, int side) {
+  if (const auto* image = dynamic_cast<const ImageTexture*>(&texture)) return fromImage(*image);
+  return bakeProcedural(texture, side);
+}
+
+std::vector<grid::TextureBitmap> sceneTextureBitmaps(const Scene& scene, int side) {
+  const TextureTable table(scene);
+  std::vector<grid::TextureBitmap> bitmaps;
+  for (const Texture* t : table.textures()) bitmaps.push_back(bakeTexture(*t, side));
+  return bitmaps;
+}
+
+}  // namespace paprsek
