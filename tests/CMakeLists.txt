@@ -76,7 +76,8 @@ endif()
 
 # --- fuzz targets (begin)
 # libFuzzer targets (PAPRSEK_FUZZ, clang): the server's message decoder,
-# the scene loader and the probe's JPEG frame decode. Seeds in
+# the scene loader, the probe's and the client's JPEG frame decode, and the
+# grid's wire forms. Seeds in
 # fuzz/corpus/<target>/; .ci/fuzz.sh SECONDS runs each.
 if(PAPRSEK_FUZZ)
   function(paprsek_fuzz_target name)
@@ -87,5 +88,9 @@ if(PAPRSEK_FUZZ)
   paprsek_fuzz_target(message_decoder paprsek_common)
   paprsek_fuzz_target(scene_loader paprsek_scene)
   paprsek_fuzz_target(jpeg_frame paprsek_probe)
+  paprsek_fuzz_target(grid_codec paprsek_grid)
+  if(PAPRSEK_CLIENT)
+    paprsek_fuzz_target(client_jpeg paprsek_client_core)
+  endif()
 endif()
 # --- fuzz targets (end)

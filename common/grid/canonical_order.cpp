@@ -37,9 +37,13 @@ class Tree {
   }
 
   /// Assigns the corners in canonical order; returns the sample count.
-  size_t assignCorners() {
+  size_t assignCorners(std::vector<Predictor>* predictors = nullptr) {
     const uint32_t bw = uint32_t(g_.baseWidth), bh = uint32_t(g_.baseHeight);
     uint32_t next = (bw + 1) * (bh + 1);
+    if (predictors) basePredictors(*predictors);
+    auto made = [&](uint32_t sample, Predictor::Kind kind, std::array<uint32_t, 4> from) {
+      if (predictors && sample == predictors->size()) predictors->push_back({kind, from});
+    };
     std::vector<uint32_t> level, nextLevel;
     for (uint32_t j = 0; j < bh; ++j)
       for (uint32_t i = 0; i < bw; ++i) {
@@ -60,6 +64,11 @@ class Tree {
         const auto [tl, tr, bl, br] = p.corners;
         const uint32_t top = at(p.x + h, p.y), left = at(p.x, p.y + h), mid = next++;
         const uint32_t right = at(p.x + 2 * h, p.y + h), bottom = at(p.x + h, p.y + 2 * h);
+        made(top, Predictor::Mean2, {tl, tr});
+        made(left, Predictor::Mean2, {tl, bl});
+        made(mid, Predictor::Mean4, {tl, tr, bl, br});
+        made(right, Predictor::Mean2, {tr, br});
+        made(bottom, Predictor::Mean2, {bl, br});
         const uint32_t c = uint32_t(p.firstChild);
         nodes_[c].corners = {tl, top, left, mid};
         nodes_[c + 1].corners = {top, tr, mid, right};
@@ -71,6 +80,22 @@ class Tree {
       nextLevel.clear();
     }
     return next;
+  }
+
+  /// The base grid's corners, row by row, from their earlier neighbours.
+  void basePredictors(std::vector<Predictor>& out) const {
+    const uint32_t row = uint32_t(g_.baseWidth) + 1;
+    out.clear();
+    for (uint32_t j = 0; j <= uint32_t(g_.baseHeight); ++j)
+      for (uint32_t i = 0; i < row; ++i) {
+        const uint32_t n = j * row + i;
+        if (i > 0 && j > 0)
+          out.push_back({Predictor::Median, {n - 1, n - row, n - row - 1, 0}});
+        else if (i > 0 || j > 0)
+          out.push_back({Predictor::One, {i > 0 ? n - 1 : n - row, 0, 0, 0}});
+        else
+          out.push_back({});
+      }
   }
 
   /// The leaves in cell order (base cells in row order, preorder within).
@@ -154,7 +179,8 @@ std::vector<uint8_t> encodeStructure(const GridFrame& g) {
   return bits;
 }
 
-size_t decodeStructure(std::span<const uint8_t> bits, GridFrame& g, size_t maxCells) {
+size_t decodeStructure(std::span<const uint8_t> bits, GridFrame& g, size_t maxCells,
+                       std::vector<Predictor>* predictors) {
   Tree tree(g);
   BitReader in(bits);
   size_t leaves = 0;
@@ -172,9 +198,15 @@ size_t decodeStructure(std::span<const uint8_t> bits, GridFrame& g, size_t maxCe
     tree.nodes()[n].fill = CellFill(in.take(2));
   };
   for (size_t b = 0; b < size_t(g.baseWidth) * size_t(g.baseHeight); ++b) walk(walk, b);
-  const size_t samples = tree.assignCorners();
+  const size_t samples = tree.assignCorners(predictors);
   g.cells = tree.leaves();
   return samples;
+}
+
+std::vector<Predictor> samplePredictors(const GridFrame& g) {
+  std::vector<Predictor> predictors;
+  treeOfCells(g).assignCorners(&predictors);
+  return predictors;
 }
 
 bool hasCanonicalOrder(const GridFrame& g) {

@@ -20,11 +20,28 @@ namespace paprsek::grid {
 /// leaf. `grid.cells` must be valid.
 std::vector<uint8_t> encodeStructure(const GridFrame& grid);
 
+/// What the wire form predicts a sample's values from, always samples
+/// earlier in canonical order: a split's new point from its cell's corners
+/// (an edge midpoint from the edge's two ends, the centre from all four),
+/// a base-grid corner from its left, upper and upper-left neighbours
+/// (the median predictor of LOCO-I), or only one of them on the first row
+/// or column. The first sample has nothing to go on.
+struct Predictor {
+  enum Kind : uint8_t { None, One, Median, Mean2, Mean4 };
+  Kind kind = None;
+  std::array<uint32_t, 4> from{};  // One: from[0]; Median: left, up, upper-left
+  bool operator==(const Predictor&) const = default;
+};
+
 /// Rebuilds grid.cells (positions, levels, fills and canonical corners)
 /// from those bits, for grid's sizes; returns the number of samples the
-/// canonical order makes. Throws GridCodecError on malformed bits or more
-/// than `maxCells` cells.
-size_t decodeStructure(std::span<const uint8_t> bits, GridFrame& grid, size_t maxCells);
+/// canonical order makes, and, when asked, each one's predictor. Throws
+/// GridCodecError on malformed bits or more than `maxCells` cells.
+size_t decodeStructure(std::span<const uint8_t> bits, GridFrame& grid, size_t maxCells,
+                       std::vector<Predictor>* predictors = nullptr);
+
+/// Each sample's predictor; grid.cells must be valid and canonical.
+std::vector<Predictor> samplePredictors(const GridFrame& grid);
 
 /// Whether grid.cells name their corners in canonical order and grid has
 /// exactly the samples that order makes.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "grid/canonical_order.h"
+#include "grid/sample_prediction.h"
 #include "grid/validate.h"
 #include "grid/zstd_frame.h"
 
@@ -13,7 +14,7 @@ namespace paprsek::grid {
 namespace {
 
 constexpr uint8_t kMagic[4] = {'P', 'G', 'R', 'D'};
-constexpr uint8_t kVersion = 1;
+constexpr uint8_t kVersion = 2;  // 2: sample values predicted from earlier samples
 constexpr float kFixedScale = 4096.0f;
 
 constexpr float kCoordinateScale = 65536.0f;
@@ -29,11 +30,11 @@ class Writer {
   void u8(uint8_t v) { out_.push_back(v); }
   void u16(uint16_t v) { u8(uint8_t(v)), u8(uint8_t(v >> 8)); }
   void u32(uint32_t v) { u16(uint16_t(v)), u16(uint16_t(v >> 16)); }
-  void varint(uint32_t v) {
+  void varint(uint64_t v) {
     for (; v >= 0x80; v >>= 7) u8(uint8_t(v | 0x80));
     u8(uint8_t(v));
   }
-  void signedDelta(int32_t d) { varint(uint32_t(d << 1) ^ uint32_t(d >> 31)); }  // zigzag
+  void signedDelta(int64_t d) { varint(uint64_t(d) << 1 ^ uint64_t(d >> 63)); }  // zigzag
   void bytes(const std::vector<uint8_t>& b) { out_.insert(out_.end(), b.begin(), b.end()); }
   std::vector<uint8_t>& data() { return out_; }
 
@@ -50,18 +51,18 @@ class Reader {
   }
   uint16_t u16() { return uint16_t(u8() | u8() << 8); }
   uint32_t u32() { return uint32_t(u16()) | uint32_t(u16()) << 16; }
-  uint32_t varint() {
-    uint32_t v = 0;
-    for (int shift = 0; shift < 35; shift += 7) {
+  uint64_t varint() {
+    uint64_t v = 0;
+    for (int shift = 0; shift < 42; shift += 7) {  // 42 bits hold every value the grid has
       const uint8_t b = u8();
-      v |= uint32_t(b & 0x7f) << shift;
+      v |= uint64_t(b & 0x7f) << shift;
       if (!(b & 0x80)) return v;
     }
     throw GridCodecError("grid: a variable-length number is too long");
   }
-  int32_t signedDelta() {
-    const uint32_t v = varint();
-    return int32_t(v >> 1) ^ -int32_t(v & 1);
+  int64_t signedDelta() {
+    const uint64_t v = varint();
+    return int64_t(v >> 1) ^ -int64_t(v & 1);
   }
   void bytes(size_t n, std::vector<uint8_t>& out) {
     need(n, std::to_string(n) + " pixel bytes");
@@ -79,26 +80,50 @@ class Reader {
   size_t at_ = 0;
 };
 
-void writeColors(Writer& w, const std::vector<Sample>& samples, Rgb Sample::*field, bool textured) {
-  uint16_t prev[3] = {0, 0, 0};
-  for (const Sample& s : samples) {
-    if (textured && s.texture < 0) continue;
-    const Rgb& c = s.*field;
-    const uint16_t v[3] = {toFixed(c.r), toFixed(c.g), toFixed(c.b)};
-    for (int k = 0; k < 3; ++k) w.signedDelta(int32_t(v[k]) - prev[k]), prev[k] = v[k];
-  }
+constexpr int64_t kMaxFixedColor = 0xffff;
+constexpr int64_t kMaxFixedCoordinate = 16383 * 65536ll;
+
+/// One value per sample (zero where absent), as the wire codes it.
+template <class Get>
+std::vector<int64_t> valuesOf(const std::vector<Sample>& samples, Get get) {
+  std::vector<int64_t> values(samples.size(), 0);
+  for (size_t i = 0; i < samples.size(); ++i) values[i] = get(samples[i]);
+  return values;
 }
 
-void readColors(Reader& r, std::vector<Sample>& samples, Rgb Sample::*field, bool textured) {
-  int32_t prev[3] = {0, 0, 0};
-  for (Sample& s : samples) {
-    if (textured && s.texture < 0) continue;
-    float* out[3] = {&(s.*field).r, &(s.*field).g, &(s.*field).b};
-    for (int k = 0; k < 3; ++k) {
-      prev[k] += r.signedDelta();
-      if (prev[k] < 0 || prev[k] > 0xffff) throw GridCodecError("grid: a colour is out of range");
-      *out[k] = fromFixed(uint16_t(prev[k]));
-    }
+void writeValues(Writer& w, const SamplePrediction& prediction, std::vector<int64_t> values) {
+  prediction.walk(values,
+                  [&](size_t i, int64_t predicted) { w.signedDelta(values[i] - predicted); });
+}
+
+std::vector<int64_t> readValues(Reader& r, const SamplePrediction& prediction, size_t n, int64_t lo,
+                                int64_t hi, const char* what) {
+  std::vector<int64_t> values(n, 0);
+  prediction.walk(values, [&](size_t i, int64_t predicted) {
+    values[i] = predicted + r.signedDelta();
+    if (values[i] < lo || values[i] > hi)
+      throw GridCodecError(std::string("grid: ") + what + " of sample " + std::to_string(i) +
+                           " is out of range");
+  });
+  return values;
+}
+
+constexpr float Rgb::*kChannels[3] = {&Rgb::r, &Rgb::g, &Rgb::b};
+
+void writeColors(Writer& w, const SamplePrediction& prediction, const std::vector<Sample>& samples,
+                 Rgb Sample::*field) {
+  for (float Rgb::*channel : kChannels)
+    writeValues(w, prediction,
+                valuesOf(samples, [&](const Sample& s) { return toFixed(s.*field.*channel); }));
+}
+
+void readColors(Reader& r, const SamplePrediction& prediction, std::vector<Sample>& samples,
+                Rgb Sample::*field) {
+  for (float Rgb::*channel : kChannels) {
+    const std::vector<int64_t> values =
+        readValues(r, prediction, samples.size(), 0, kMaxFixedColor, "a colour");
+    for (size_t i = 0; i < samples.size(); ++i)
+      samples[i].*field.*channel = fromFixed(uint16_t(values[i]));
   }
 }
 
@@ -129,21 +154,22 @@ std::vector<uint8_t> encodeGrid(const GridFrame& g) {
   const std::vector<uint8_t> structure = encodeStructure(g);
   w.u32(uint32_t(structure.size()));
   w.bytes(structure);
-  writeColors(w, g.samples, &Sample::color, false);
+  const std::vector<Predictor> predictors = samplePredictors(g);
+  std::vector<bool> all(g.samples.size(), true), textured(g.samples.size());
+  for (size_t i = 0; i < g.samples.size(); ++i) textured[i] = g.samples[i].texture >= 0;
+  const SamplePrediction everyOne(predictors, all), texturedOnly(predictors, textured);
+  writeColors(w, everyOne, g.samples, &Sample::color);
   std::vector<uint8_t> flags((g.samples.size() + 7) / 8, 0);
   for (size_t i = 0; i < g.samples.size(); ++i)
-    if (g.samples[i].texture >= 0) flags[i / 8] |= uint8_t(1u << (i % 8));
+    if (textured[i]) flags[i / 8] |= uint8_t(1u << (i % 8));
   w.bytes(flags);
-  int32_t u = 0, v = 0;  // coordinates delta-coded from textured sample to textured sample
-  for (const Sample& s : g.samples) {
-    if (s.texture < 0) continue;
-    w.varint(uint32_t(s.texture));
-    const int32_t nu = coordinateToFixed(s.u), nv = coordinateToFixed(s.v);
-    w.signedDelta(nu - u), w.signedDelta(nv - v);
-    u = nu, v = nv;
-  }
-  writeColors(w, g.samples, &Sample::modulate, true);
-  writeColors(w, g.samples, &Sample::add, true);
+  writeValues(w, texturedOnly, valuesOf(g.samples, [](const Sample& s) { return s.texture; }));
+  writeValues(w, texturedOnly,
+              valuesOf(g.samples, [](const Sample& s) { return coordinateToFixed(s.u); }));
+  writeValues(w, texturedOnly,
+              valuesOf(g.samples, [](const Sample& s) { return coordinateToFixed(s.v); }));
+  writeColors(w, texturedOnly, g.samples, &Sample::modulate);
+  writeColors(w, texturedOnly, g.samples, &Sample::add);
   w.bytes(g.tracedPixels);
   return zstdCompress(w.data(), "grid");
 }
@@ -171,28 +197,32 @@ GridFrame decodeGrid(std::span<const uint8_t> bytes) {
                          " does not fit " + std::to_string(cells) + " cells");
   std::vector<uint8_t> structure;
   r.bytes(r.u32(), structure);
-  const size_t made = decodeStructure(structure, g, cells);  // cells with canonical corners
+  std::vector<Predictor> predictors;
+  const size_t made = decodeStructure(structure, g, cells, &predictors);  // canonical corners
   if (made != samples || g.cells.size() != cells)
     throw GridCodecError("grid: " + std::to_string(samples) + " samples and " +
                          std::to_string(cells) + " cells announced, the structure makes " +
                          std::to_string(made) + " and " + std::to_string(g.cells.size()));
   g.samples.resize(samples);
-  readColors(r, g.samples, &Sample::color, false);
+  std::vector<bool> all(samples, true), textured(samples);
+  const SamplePrediction everyOne(predictors, all), texturedOnly(predictors, textured);
+  readColors(r, everyOne, g.samples, &Sample::color);
   std::vector<uint8_t> flags;
   r.bytes((samples + 7) / 8, flags);
-  int64_t u = 0, v = 0;
-  for (size_t i = 0; i < samples; ++i)
-    if (flags[i / 8] & (1u << (i % 8))) {
-      Sample& s = g.samples[i];
-      const uint32_t t = r.varint();
-      if (t > 0x7fffffff) throw GridCodecError("grid: texture index out of range");
-      u += r.signedDelta(), v += r.signedDelta();
-      if (std::abs(u) > 16383 * 65536ll || std::abs(v) > 16383 * 65536ll)
-        throw GridCodecError("grid: a texture coordinate is out of range");
-      s.texture = int32_t(t), s.u = float(u) / kCoordinateScale, s.v = float(v) / kCoordinateScale;
-    }
-  readColors(r, g.samples, &Sample::modulate, true);
-  readColors(r, g.samples, &Sample::add, true);
+  for (size_t i = 0; i < samples; ++i) textured[i] = flags[i / 8] & (1u << (i % 8));
+  const auto texture = readValues(r, texturedOnly, samples, 0, 0x7fffffff, "the texture index");
+  const auto u = readValues(r, texturedOnly, samples, -kMaxFixedCoordinate, kMaxFixedCoordinate,
+                            "a texture coordinate");
+  const auto v = readValues(r, texturedOnly, samples, -kMaxFixedCoordinate, kMaxFixedCoordinate,
+                            "a texture coordinate");
+  for (size_t i = 0; i < samples; ++i) {
+    if (!textured[i]) continue;
+    Sample& s = g.samples[i];
+    s.texture = int32_t(texture[i]);
+    s.u = float(u[i]) / kCoordinateScale, s.v = float(v[i]) / kCoordinateScale;
+  }
+  readColors(r, texturedOnly, g.samples, &Sample::modulate);
+  readColors(r, texturedOnly, g.samples, &Sample::add);
   r.bytes(traced, g.tracedPixels);
   if (r.left() != 0) throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
   if (auto error = validate(g)) throw GridCodecError("grid: " + *error);

@@ -1,0 +1,79 @@
+// The grid's wire form: predictive coding in canonical order, and refusal
+// of malformed input with a reason, never a crash.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "grid/canonical_order.h"
+#include "grid/grid_codec.h"
+#include "grid/zstd_frame.h"
+#include "render/subsample/grid_export.h"
+
+namespace paprsek::grid {
+namespace {
+
+const std::filesystem::path kVectors =
+    std::filesystem::path(PAPRSEK_SOURCE_DIR) / "tests/data/grid";
+
+TEST(GridCodec, PredictorsNameOnlyEarlierSamples) {
+  const GridFrame g = loadGridFiles(kVectors / "textured").grid;
+  const std::vector<Predictor> predictors = samplePredictors(g);
+  ASSERT_EQ(predictors.size(), g.samples.size());
+  EXPECT_EQ(predictors[0].kind, Predictor::None);
+  constexpr int kParents[] = {0, 1, 3, 2, 4};
+  size_t splits = 0;
+  for (size_t i = 0; i < predictors.size(); ++i) {
+    const Predictor& p = predictors[i];
+    for (int k = 0; k < kParents[p.kind]; ++k) ASSERT_LT(p.from[size_t(k)], i) << i;
+    splits += p.kind == Predictor::Mean2 || p.kind == Predictor::Mean4;
+  }
+  EXPECT_EQ(splits, g.samples.size() - size_t(g.baseWidth + 1) * size_t(g.baseHeight + 1));
+}
+
+/// A base grid of w x h cells over a smooth horizontal gradient.
+GridFrame gradient(int w, int h) {
+  GridFrame g;
+  g.width = w * 4, g.height = h * 4, g.baseWidth = w, g.baseHeight = h, g.depth = 0;
+  for (int y = 0; y <= h; ++y)
+    for (int x = 0; x <= w; ++x) {
+      Sample s;
+      s.color = quantize({float(x) / float(w), 0.5f, float(y) / float(h)});
+      g.samples.push_back(s);
+    }
+  for (uint32_t y = 0; y < uint32_t(h); ++y)
+    for (uint32_t x = 0; x < uint32_t(w); ++x) {
+      const uint32_t tl = y * uint32_t(w + 1) + x, bl = tl + uint32_t(w + 1);
+      g.cells.push_back({x, y, 0, CellFill::Interpolate, {tl, tl + 1, bl, bl + 1}});
+    }
+  return g;
+}
+
+TEST(GridCodec, SmoothSamplesCostLittle) {
+  const GridFrame g = gradient(160, 120);
+  const std::vector<uint8_t> wire = encodeGrid(g);
+  EXPECT_EQ(decodeGrid(wire), g);
+  // 19,481 samples of 6 bytes each raw; predicted, a gradient is nearly free.
+  EXPECT_LT(wire.size(), g.samples.size() / 4) << wire.size();
+}
+
+TEST(GridCodec, EveryTruncationIsRefusedWithAReason) {
+  const std::vector<uint8_t> wire = encodeGrid(loadGridFiles(kVectors / "mirrors").grid);
+  for (size_t n = 0; n < wire.size(); n += 97) {
+    const std::vector<uint8_t> cut(wire.begin(), wire.begin() + ptrdiff_t(n));
+    EXPECT_THROW(decodeGrid(cut), GridCodecError) << n;
+  }
+}
+
+TEST(GridCodec, RefusesAGridOfAnotherVersion) {
+  const std::vector<uint8_t> raw = {'P', 'G', 'R', 'D', 1, 0, 0, 0, 0};
+  try {
+    decodeGrid(zstdCompress(raw, "test"));
+    FAIL() << "a version 1 grid decoded";
+  } catch (const GridCodecError& e) {
+    EXPECT_NE(std::string(e.what()).find("version 1, expected 2"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace paprsek::grid
