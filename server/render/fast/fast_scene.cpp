@@ -1,5 +1,6 @@
 #include "render/fast/fast_scene.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -98,6 +99,10 @@ void buildBvh(Part& part, std::span<const Aabb> boxes) {
     else if (p.kind == Kind::Sphere)
       part.packed[i] = {p.a, p.b, {}, fast::PackedPrimitive::Sphere};
   }
+  part.testWhole = part.packed.size() <= fast::kTestWholeLimit &&
+                   std::all_of(part.packed.begin(), part.packed.end(), [](const auto& p) {
+                     return p.kind != fast::PackedPrimitive::Other;
+                   });
 }
 
 std::shared_ptr<const Part> buildPart(const World& world, bool moving, const FastOptions& options) {

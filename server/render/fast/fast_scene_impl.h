@@ -12,6 +12,9 @@
 
 namespace paprsek::fast {
 
+/// Parts of at most this many packed primitives are tested whole.
+inline constexpr uint32_t kTestWholeLimit = 8;
+
 enum class Kind : uint8_t { Sphere, Triangle, MeshTriangle, Plane, Generic };
 
 /// What a primitive's kernel needs, and where its surface details come from.
@@ -44,6 +47,9 @@ struct Part {
   std::vector<Primitive> bounded;       // indexed by the structure's leaves (BVH: in leaf order)
   std::vector<PackedPrimitive> packed;  // BVH: one per bounded primitive
   std::vector<Primitive> unbounded;     // planes and infinite solids, tested by every ray
+  // A few cheap primitives (spheres, triangles) cost less tested whole by
+  // a packet than walked to: the packet walk then skips the BVH.
+  bool testWhole = false;
   AccelKind accel = AccelKind::Bvh;
   Bvh bvh;
   WideBvh wide;  // the BVH collapsed for coherent packets

@@ -32,12 +32,19 @@ vmask<N> acrossPlane(const RayPacket<N>& r, const fast::Primitive& plane, Vec3 l
   return side == side;  // the light is on the plane: every lane may cross
 }
 
-/// Runs `leaf(slots, reach)` over the leaves the active lanes reach: the
-/// wide BVH when the lanes' directions agree in sign (primary and shadow
-/// packets), else the binary one. The KD-tree has no packet walk: its
+/// Runs `leaf(slots, reach)` over the leaves the active lanes reach: all
+/// primitives at once in a part tested whole, else the wide BVH when the
+/// lanes' directions agree in sign (primary and shadow packets), else the
+/// binary one. The KD-tree has no packet walk: its
 /// lanes go one by one.
+constexpr uint32_t kFirstIndices[fast::kTestWholeLimit] = {0, 1, 2, 3, 4, 5, 6, 7};
+
 template <int N, class LeafFn>
 void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
+  if (part.testWhole) {
+    if (!part.bounded.empty()) leaf(std::span(kFirstIndices, part.bounded.size()), active);
+    return;
+  }
   const SlabPacket<N> p = slabPacket(r, active);
   PacketInterval interval;
   auto prefetch = [&](uint32_t first, uint32_t count) {
@@ -78,6 +85,15 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
       return vmask<N>(false);
     });
   }
+}
+
+template <int N>
+bool FastScene::intersectAlone(RayPacket<N>& r, vmask<N> active, int32_t prim,
+                               TraceCounters& c) const {
+  const fast::Primitive& p = impl_->primitive(prim);
+  if (p.kind == fast::Kind::MeshTriangle) return false;
+  fast::testPacket(p, prim, r, active, c);
+  return true;
 }
 
 template <int N>
@@ -194,11 +210,13 @@ void FastScene::shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool textur
   }
 }
 
-#define PAPRSEK_PACKET_WIDTH(N)                                                           \
-  template void FastScene::intersect<N>(RayPacket<N>&, vmask<N>, TraceCounters&) const;   \
-  template vmask<N> FastScene::occluded<N>(const RayPacket<N>&, vmask<N>, TraceCounters&, \
-                                           ShadowHints) const;                            \
-  template void FastScene::shadingSurfaces<N>(const RayPacket<N>&, vmask<N>, bool,        \
+#define PAPRSEK_PACKET_WIDTH(N)                                                                \
+  template void FastScene::intersect<N>(RayPacket<N>&, vmask<N>, TraceCounters&) const;        \
+  template bool FastScene::intersectAlone<N>(RayPacket<N>&, vmask<N>, int32_t, TraceCounters&) \
+      const;                                                                                   \
+  template vmask<N> FastScene::occluded<N>(const RayPacket<N>&, vmask<N>, TraceCounters&,      \
+                                           ShadowHints) const;                                 \
+  template void FastScene::shadingSurfaces<N>(const RayPacket<N>&, vmask<N>, bool,             \
                                               SurfacePacket<N>&) const;
 PAPRSEK_PACKET_WIDTH(4)
 PAPRSEK_PACKET_WIDTH(8)
