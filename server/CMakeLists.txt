@@ -46,6 +46,14 @@ target_link_libraries(paprsek-texgen PRIVATE paprsek_texture CLI11::CLI11)
 # bit-identical whichever compiler and CPU built them.
 set_source_files_properties(render/texture/procedural.cpp apps/texgen_main.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# GCC 12 leaves libstdc++'s masked assignment on fixed-size simd types
+# (where(m, x) = y) as an out-of-line call in large functions; the packet
+# shading and tracing files raise its inlining limits so it stays inline.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(render/fast/packet_shader.cpp render/fast/fast_tracer.cpp
+    render/fast/fast_scene_packet.cpp
+    PROPERTIES COMPILE_OPTIONS "--param=max-inline-insns-auto=200;--param=inline-unit-growth=400;--param=large-function-growth=400")
+endif()
 
 # --- server and probe (begin)
 # JPEG encoding of frames (TurboJPEG, one handle per thread).
