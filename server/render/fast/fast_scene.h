@@ -66,6 +66,12 @@ class FastScene {
   /// that hit get prim, u, v and a smaller tMax.
   template <int N>
   void intersect(RayPacket<N>& packet, vmask<N> active, TraceCounters& c) const;
+  /// Nearest hits of the active lanes on primitive `prim` alone, when it is
+  /// its object's only primitive (the adaptive grid's exact fill); returns
+  /// false, testing nothing, for a mesh triangle.
+  template <int N>
+  bool intersectAlone(RayPacket<N>& packet, vmask<N> active, int32_t prim,
+                      TraceCounters& c) const;
   /// Which active lanes have any hit in (tMin, tMax).
   template <int N>
   vmask<N> occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,

@@ -40,7 +40,7 @@ ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active,
                                       RayKind kind) const {
   countRays<N>(kind, active, counters_);
   RayPacket<N> r = rays;
-  scene_.intersect(r, active, counters_);
+  if (!pin_ || !intersectPinned(r, active)) scene_.intersect(r, active, counters_);
   const vmask<N> hit = active && toFloatMask<N>(r.prim != kNoPrimitive);
   ColorPacket<N> color;
   const Color bg = world_.scene().background;
@@ -49,14 +49,16 @@ ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active,
   where(!hit, color.b) = bg.z;
   if (stdx::none_of(hit)) {
     if (record_) recordHits(r, active, hit);
+    if (pin_) followPin(r, active, hit);
     return color;
   }
 
+  const int pinnedNode = pin_ ? followPin(r, active, hit) : -1;
   Surface s{};  // lanes without a hit stay zero
   SurfacePacket<N> sp;
   gather(r, hit, s, sp);
   if (record_) recordHits(r, active, hit);
-  const LocalLight local = shadeLocal(r, hit, s);
+  const LocalLight local = shadeLocal(r, hit, s, pinnedNode);
   const vfloat<N> keep = 1.0f - s.kr - s.kt;
   where(hit, color.r) = (s.cr * local.diffuse.r + local.specular.r) * keep;
   where(hit, color.g) = (s.cg * local.diffuse.g + local.specular.g) * keep;
@@ -116,8 +118,8 @@ void PacketShader<N>::gather(const RayPacket<N>& r, vmask<N> hit, Surface& s,
 
 template <int N>
 typename PacketShader<N>::LocalLight PacketShader<N>::shadeLocal(const RayPacket<N>& r,
-                                                                 vmask<N> hit,
-                                                                 const Surface& s) const {
+                                                                 vmask<N> hit, const Surface& s,
+                                                                 int pinnedNode) const {
   const Color amb = world_.scene().ambient;
   LocalLight out;
   ColorPacket<N>& c = out.diffuse;
@@ -132,7 +134,11 @@ typename PacketShader<N>::LocalLight PacketShader<N>::shadeLocal(const RayPacket
     const vfloat<N> nl = s.nx * lx + s.ny * ly + s.nz * lz;
     vmask<N> lit = hit && nl > 0;  // a light behind the surface needs no shadow ray
     if (stdx::none_of(lit)) continue;
-    if (settings_.shadows) {
+    if (pin_ && (pinnedNode < 0 || li >= size_t(kMaxPathLights))) continue;  // strayed lanes
+    const uint32_t bit = 1u << (li % size_t(kMaxPathLights));
+    if (settings_.shadows && pin_ && (!pin_->known || (pin_->known[pinnedNode] & bit))) {
+      if (!(pin_->path->nodes[size_t(pinnedNode)].lights & bit)) continue;
+    } else if (settings_.shadows) {
       counters_.shadowRays += lanes<N>(lit);
       RayPacket<N> shadow = packetFrom<N>(s.px + s.nx * kRayEpsilon, s.py + s.ny * kRayEpsilon,
                                           s.pz + s.nz * kRayEpsilon, lx, ly, lz);
@@ -163,10 +169,45 @@ typename PacketShader<N>::LocalLight PacketShader<N>::shadeLocal(const RayPacket
 }
 
 template <int N>
+bool PacketShader<N>::intersectPinned(RayPacket<N>& r, vmask<N> active) const {
+  const PacketPin<N>& p = *pin_;
+  if (p.next >= p.path->count) return true;  // off the path: followPin strays these lanes
+  // Where the corners' rays left the scene, so do these (PinnedPolicy).
+  if (p.path->nodes[size_t(p.next)].object == kMissCode) return true;
+  const int32_t prim = p.path->prims[size_t(p.next)];
+  return prim != kNoPrimitive && scene_.intersectAlone(r, active, prim, counters_);
+}
+
+template <int N>
+int PacketShader<N>::followPin(const RayPacket<N>& r, vmask<N> active, vmask<N> hit) const {
+  PacketPin<N>& p = *pin_;
+  p.strayed = p.strayed || (p.lanes && !active);  // lanes that did not take this ray
+  if (p.next >= p.path->count) {
+    p.strayed = p.strayed || active;
+    return -1;
+  }
+  const int index = p.next++;
+  const int32_t prim = p.path->prims[size_t(index)];
+  const PathNode& node = p.path->nodes[size_t(index)];
+  // Lanes on the corners' primitive hit their object; others are asked.
+  const vmask<N> known = hit && toFloatMask<N>(r.prim == prim);
+  if (node.object == kMissCode) {
+    p.strayed = p.strayed || (active && hit);
+  } else if (stdx::any_of(active && !known)) {
+    for (int lane = 0; lane < N; ++lane)
+      if (active[lane] && !known[lane] &&
+          (!hit[lane] || scene_.objectOf(r.prim[lane]) + 1 != node.object))
+        p.strayed[lane] = true;
+  }
+  return index;
+}
+
+template <int N>
 void PacketShader<N>::recordHits(const RayPacket<N>& r, vmask<N> active, vmask<N> hit) const {
   for (int lane = 0; lane < N; ++lane)
     if (active[lane] && record_->paths[lane])
-      record_->paths[lane]->hit(hit[lane] ? scene_.objectOf(r.prim[lane]) + 1 : kMissCode);
+      record_->paths[lane]->hit(hit[lane] ? scene_.objectOf(r.prim[lane]) + 1 : kMissCode,
+                                hit[lane] ? r.prim[lane] : kNoPrimitive);
 }
 
 template <int N>

@@ -40,6 +40,8 @@ class PacketShader {
   /// Records what the lanes see from now on (the adaptive grid's samples);
   /// null stops recording.
   void record(const PacketRecord<N>* record) { record_ = record; }
+  /// Pins the lanes to one path (the exact fill); null traces normally.
+  void pin(PacketPin<N>* pin) { pin_ = pin; }
 
  private:
   /// What shading needs at each lane's hit, gathered from the scene.
@@ -58,7 +60,15 @@ class PacketShader {
   };
 
   void gather(const RayPacket<N>& r, vmask<N> hit, Surface& s, SurfacePacket<N>& sp) const;
-  LocalLight shadeLocal(const RayPacket<N>& r, vmask<N> hit, const Surface& s) const;
+  /// `pinnedNode`: with a pin, the path node these hits are (-1: none).
+  LocalLight shadeLocal(const RayPacket<N>& r, vmask<N> hit, const Surface& s,
+                        int pinnedNode) const;
+  /// Checks the lanes' hits against the pinned path's next node; returns
+  /// that node (-1: the path has no more).
+  int followPin(const RayPacket<N>& r, vmask<N> active, vmask<N> hit) const;
+  /// With a pin, the lanes' hits on the object the path's next node saw
+  /// alone; false when the whole scene must be asked.
+  bool intersectPinned(RayPacket<N>& r, vmask<N> active) const;
   void recordHits(const RayPacket<N>& r, vmask<N> active, vmask<N> hit) const;
   void recordLit(size_t light, vmask<N> lit) const;
   void recordSplit(vmask<N> hit, const SurfacePacket<N>& sp, const LocalLight& local,
@@ -74,6 +84,7 @@ class PacketShader {
   /// its shadow rays in this tile.
   mutable boost::container::small_vector<int32_t, 8> lastBlocker_;
   const PacketRecord<N>* record_ = nullptr;
+  PacketPin<N>* pin_ = nullptr;
 };
 
 }  // namespace paprsek

@@ -1,23 +1,99 @@
 #include "render/subsample/packet_points.h"
 
-namespace paprsek {
+#include <algorithm>
 
-void tracePointPacket(const FastScene& scene, const World& world, const FrameRequest& request,
-                      const float* x, const float* y, int count, Color* out,
-                      const PacketRecord<kPointLanes>* record, TraceCounters& counters) {
-  const RenderSettings& s = request.settings;
-  RayPacket<kPointLanes> rays;
+namespace paprsek {
+namespace {
+
+/// Camera::ray for every lane at once (as the fast tracer makes its
+/// primary packets, so the same pixel gets the very same ray).
+RayPacket<kPointLanes> primaryRays(const Camera& cam, const vfloat<kPointLanes>& px,
+                                   const vfloat<kPointLanes>& py, int width, int height) {
+  const float aspect = float(width) / float(height), t = cam.tanHalfFov();
+  const vfloat<kPointLanes> sx = (2.0f * px / float(width) - 1.0f) * t * aspect;
+  const vfloat<kPointLanes> sy = (1.0f - 2.0f * py / float(height)) * t;
+  const Vec3 f = cam.forward(), r = cam.right(), u = cam.up();
+  RayPacket<kPointLanes> p;
+  p.dx = f.x + r.x * sx + u.x * sy;
+  p.dy = f.y + r.y * sx + u.y * sy;
+  p.dz = f.z + r.z * sx + u.z * sy;
+  const vfloat<kPointLanes> len = stdx::sqrt(p.dx * p.dx + p.dy * p.dy + p.dz * p.dz);
+  p.dx /= len, p.dy /= len, p.dz /= len;
+  p.ox = cam.eye().x, p.oy = cam.eye().y, p.oz = cam.eye().z;
+  return p;
+}
+
+}  // namespace
+
+PointTracer::PointTracer(const FastScene& scene, const World& world, const FrameRequest& request,
+                         TraceCounters& counters)
+    : request_(request), shader_(scene, world, request.settings, counters) {}
+
+void PointTracer::trace(const float* x, const float* y, int count, Color* out,
+                        const PacketRecord<kPointLanes>* record) {
+  const RenderSettings& s = request_.settings;
+  vfloat<kPointLanes> px, py;
   vmask<kPointLanes> active(false);
   for (int lane = 0; lane < kPointLanes; ++lane) {
     // Idle lanes repeat the first ray, so the packet's bounds stay tight.
     const int i = lane < count ? lane : 0;
-    rays.set(lane, request.camera.ray(x[i], y[i], s.width, s.height));
+    px[lane] = x[i], py[lane] = y[i];
     active[lane] = lane < count;
   }
-  PacketShader<kPointLanes> shader(scene, world, s, counters);
-  shader.record(record);
-  const ColorPacket<kPointLanes> c = shader.trace(rays, active, 0, RayKind::Primary);
+  const RayPacket<kPointLanes> rays = primaryRays(request_.camera, px, py, s.width, s.height);
+  shader_.pin(nullptr);
+  shader_.record(record);
+  const ColorPacket<kPointLanes> c = shader_.trace(rays, active, 0, RayKind::Primary);
+  shader_.record(nullptr);
   for (int lane = 0; lane < count; ++lane) out[lane] = {c.r[lane], c.g[lane], c.b[lane]};
+}
+
+size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, int y1,
+                                Image8& image, const uint32_t* known) {
+  constexpr int N = kPointLanes;
+  const RenderSettings& s = request_.settings;
+  size_t strays = 0;
+  const int bw = std::min(x1 - x0, 4);
+  for (int by = y0; by < y1;) {
+    const int bh = std::min(y1 - by, N / bw);
+    for (int bx = x0; bx < x1; bx += bw) {
+      const int w = std::min(bw, x1 - bx);
+      PacketPin<N> pin;
+      pin.path = &path;
+      pin.known = known;
+      vfloat<N> px(float(bx) + 0.5f), py(float(by) + 0.5f);  // idle lanes repeat the first ray
+      for (int j = 0, lane = 0; j < bh; ++j)
+        for (int i = 0; i < w; ++i, ++lane) {
+          px[lane] = float(bx + i) + 0.5f, py[lane] = float(by + j) + 0.5f;
+          pin.lanes[lane] = true;
+        }
+      const RayPacket<N> rays = primaryRays(request_.camera, px, py, s.width, s.height);
+      shader_.pin(&pin);
+      const ColorPacket<N> c = shader_.trace(rays, pin.lanes, 0, RayKind::Primary);
+      shader_.pin(nullptr);
+      const vmask<N> followed = pin.followed();
+      float xs[N], ys[N];
+      uint8_t* strayed[N];
+      int n = 0;
+      for (int j = 0, lane = 0; j < bh; ++j) {
+        uint8_t* p = image.at(bx, by + j);
+        for (int i = 0; i < w; ++i, ++lane, p += 3) {
+          if (followed[lane]) {
+            storeColor(p, Color{c.r[lane], c.g[lane], c.b[lane]});
+            continue;
+          }
+          xs[n] = px[lane], ys[n] = py[lane], strayed[n++] = p;
+        }
+      }
+      if (n == 0) continue;
+      strays += size_t(n);
+      Color colors[N];
+      trace(xs, ys, n, colors);
+      for (int k = 0; k < n; ++k) storeColor(strayed[k], colors[k]);
+    }
+    by += bh;
+  }
+  return strays;
 }
 
 }  // namespace paprsek

@@ -1,8 +1,9 @@
 #pragma once
 // Primary rays through arbitrary image points, traced as SIMD packets by
 // the fast tracer's packet shader: the adaptive grid's samples (recorded
-// lane by lane) and the pixels of its edge cells. Neighbouring points are
-// neighbours in the list, so the packets stay coherent.
+// lane by lane), the pixels of its edge cells, and the pixels of its exact
+// cells pinned to their corners' path. Neighbouring points are neighbours
+// in the list, so the packets stay coherent.
 
 #include <cstdint>
 
@@ -13,11 +14,31 @@ namespace paprsek {
 
 inline constexpr int kPointLanes = 16;
 
-/// Traces up to kPointLanes points (x[i], y[i]) in image coordinates of
-/// request's size; writes colours to `out`. With `record`, also records
-/// each lane's path and lighting split.
-void tracePointPacket(const FastScene& scene, const World& world, const FrameRequest& request,
-                      const float* x, const float* y, int count, Color* out,
-                      const PacketRecord<kPointLanes>* record, TraceCounters& counters);
+/// Traces points through one packet shader, so that its shadow cache
+/// carries from packet to packet, as over a tile at full quality. Made by
+/// each task, with the task's counters.
+class PointTracer {
+ public:
+  PointTracer(const FastScene& scene, const World& world, const FrameRequest& request,
+              TraceCounters& counters);
+
+  /// Traces up to kPointLanes points (x[i], y[i]) in image coordinates of
+  /// request's size; writes colours to `out`. With `record`, also records
+  /// each lane's path and lighting split.
+  void trace(const float* x, const float* y, int count, Color* out,
+             const PacketRecord<kPointLanes>* record = nullptr);
+
+  /// Exact fill of a uniform cell's pixels [x0, x1) x [y0, y1) pinned to
+  /// its corners' `path` (PacketPin), in packets of up to 4 x 4 pixels;
+  /// pixels whose rays leave the path are traced fully. Writes the pixels
+  /// into `image` and returns how many strayed. `known` (PacketPin): the
+  /// lights per node that the path tells, null for all.
+  size_t tracePinned(const SamplePath& path, int x0, int y0, int x1, int y1, Image8& image,
+                     const uint32_t* known = nullptr);
+
+ private:
+  const FrameRequest& request_;
+  PacketShader<kPointLanes> shader_;
+};
 
 }  // namespace paprsek

@@ -27,16 +27,21 @@ inline constexpr int kMaxPathLights = 32;
 
 struct SamplePath {
   std::array<PathNode, kMaxPathNodes> nodes{};
+  // The fast tracer's primitive each node hit (-1: none or not known), so
+  // that the exact fill can test it alone; not part of the identity.
+  std::array<int32_t, kMaxPathNodes> prims{};
   uint8_t count = 0;
   // The tree had more nodes, or a light beyond kMaxPathLights reached it:
   // such a sample agrees with no other, so its cells split (never merge).
   bool overflow = false;
 
-  void hit(uint32_t objectCode) {
-    if (count == kMaxPathNodes)
+  void hit(uint32_t objectCode, int32_t prim = -1) {
+    if (count == kMaxPathNodes) {
       overflow = true;
-    else
+    } else {
+      prims[count] = prim;
       nodes[count++] = {objectCode, 0};
+    }
   }
   void reached(size_t light) {
     if (light >= size_t(kMaxPathLights))

@@ -18,7 +18,7 @@ struct SubsampleStats {
   size_t strayedPixels = 0;  // exact-fill pixels that left their cell's path: traced fully
   int deepestLevel = 0;
   double sampleMs = 0;  // tracing and classifying grid samples, level by level
-  double splitMs = 0;   // of which classifying cells and making the quadtrees (one thread)
+  double splitMs = 0;   // of which classifying cells (on the pool) and making the quadtrees
   double fillMs = 0;    // producing the cells' pixels
 };
 

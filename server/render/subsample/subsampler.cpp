@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <type_traits>
 
 #include "grid/cell_geometry.h"
 #include "grid/grid_codec.h"
 #include "grid/reconstruct.h"
 #include "render/fast/fast_queries.h"
+#include "render/simd/lanes.h"
 #include "render/subsample/corner_objects.h"
 #include "render/subsample/packet_points.h"
 #include "render/subsample/sample_policies.h"
@@ -23,6 +25,7 @@ double millisecondsSince(Clock::time_point t) {
 constexpr size_t kSamplesPerTask = 64;  // four packets
 constexpr size_t kEdgePixelsPerTask = 64;
 constexpr size_t kCellsPerTask = 16;
+constexpr size_t kClassifyPerTask = 512;
 // Texture coordinates may jump inside a cell (a sphere's seam, a wrapped
 // tile); a cell whose corners' coordinates spread wider than this splits.
 constexpr float kMaxUvSpread = 0.5f;
@@ -41,6 +44,45 @@ bool spreadsBeyond(const std::array<const grid::Sample*, 4>& s, float limit, Get
   return channel([](const grid::Rgb& c) { return c.r; }) > limit ||
          channel([](const grid::Rgb& c) { return c.g; }) > limit ||
          channel([](const grid::Rgb& c) { return c.b; }) > limit;
+}
+
+/// reconstructCell for an Interpolate cell, eight pixels of a row at a
+/// time: the very same operations in the same order (docs/GRID.md's
+/// rule), so the bytes equal those of every other reconstruction.
+void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
+                     uint8_t* image) {
+  constexpr int L = 8;
+  using V = vfloat<L>;
+  using I = vint<L>;
+  const grid::Rgb& a = g.samples[cell.corners[grid::kTopLeft]].color;
+  const grid::Rgb& b = g.samples[cell.corners[grid::kTopRight]].color;
+  const grid::Rgb& c = g.samples[cell.corners[grid::kBottomLeft]].color;
+  const grid::Rgb& d = g.samples[cell.corners[grid::kBottomRight]].color;
+  const float w = box.x1 - box.x0, h = box.y1 - box.y0;
+  const V lane([](int i) { return float(i); });
+  auto bytes = [](V v, int32_t* out) {
+    where(v < 0.0f, v) = 0.0f;
+    where(v > 1.0f, v) = 1.0f;
+    I q = stdx::static_simd_cast<I>(v * 255.0f + 0.5f);
+    where(toIntMask<L>(!(v >= 0.0f)), q) = 0;  // NaN
+    q.copy_to(out, stdx::element_aligned);
+  };
+  for (int y = box.rows.begin; y < box.rows.end; ++y) {
+    const float fy = (float(y) + 0.5f - box.y0) / h, gy = 1 - fy;
+    uint8_t* row = image + size_t(y) * size_t(g.width) * 3;
+    for (int x0 = box.columns.begin; x0 < box.columns.end; x0 += L) {
+      const V fx = (lane + float(x0) + 0.5f - box.x0) / w, gx = 1.0f - fx;
+      const V tl = gx * gy, tr = fx * gy, bl = gx * fy, br = fx * fy;
+      int32_t r[L], gg[L], bb[L];
+      bytes(a.r * tl + b.r * tr + c.r * bl + d.r * br, r);
+      bytes(a.g * tl + b.g * tr + c.g * bl + d.g * br, gg);
+      bytes(a.b * tl + b.b * tr + c.b * bl + d.b * br, bb);
+      const int n = std::min(L, box.columns.end - x0);
+      uint8_t* p = row + size_t(x0) * 3;
+      for (int i = 0; i < n; ++i, p += 3)
+        p[0] = uint8_t(r[i]), p[1] = uint8_t(gg[i]), p[2] = uint8_t(bb[i]);
+    }
+  }
 }
 
 }  // namespace
@@ -97,7 +139,7 @@ struct Subsampler::Frame {
   static constexpr bool kPackets = std::is_same_v<Queries, FastQueries>;
 
   /// Up to kPointLanes pending samples from `first`, as one packet.
-  void traceSamplePacket(const uint32_t* first, int count, TraceCounters& counters) {
+  void traceSamplePacket(const uint32_t* first, int count, PointTracer& tracer) {
     grid::GridFrame& g = *self.grid_;
     float xs[kPointLanes], ys[kPointLanes];
     Color colors[kPointLanes];
@@ -110,7 +152,7 @@ struct Subsampler::Frame {
       record.paths[i] = &(self.paths_[first[i]] = {});
       record.samples[i] = &(self.samples_[first[i]] = {});
     }
-    tracePointPacket(queries.scene, world, request, xs, ys, count, colors, &record, counters);
+    tracer.trace(xs, ys, count, colors, &record);
     for (int i = 0; i < count; ++i) {
       self.samples_[first[i]].color = detail::toRgb(colors[i]);
       finishSample(first[i]);
@@ -123,14 +165,13 @@ struct Subsampler::Frame {
     self.chunkCounters_.assign(tasks, TraceCounters{});
     pool.parallelFor(tasks, [&](size_t t) {
       const size_t end = std::min(pending.size(), (t + 1) * kSamplesPerTask);
-      for (size_t i = t * kSamplesPerTask; i < end;) {
-        if constexpr (kPackets) {
-          const int n = int(std::min<size_t>(kPointLanes, end - i));
-          traceSamplePacket(&pending[i], n, self.chunkCounters_[t]);
-          i += size_t(n);
-        } else {
-          traceSample(pending[i++], self.chunkCounters_[t]);
-        }
+      if constexpr (kPackets) {
+        PointTracer tracer(queries.scene, world, request, self.chunkCounters_[t]);
+        for (size_t i = t * kSamplesPerTask; i < end; i += kPointLanes)
+          traceSamplePacket(&pending[i], int(std::min<size_t>(kPointLanes, end - i)), tracer);
+      } else {
+        for (size_t i = t * kSamplesPerTask; i < end; ++i)
+          traceSample(pending[i], self.chunkCounters_[t]);
       }
     });
     for (const TraceCounters& c : self.chunkCounters_) total += c;
@@ -150,8 +191,8 @@ struct Subsampler::Frame {
       pixels.clear();
       const std::vector<grid::Cell>& cells = self.grid_->cells;
       for (size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i].fill != grid::CellFill::Traced || !self.leafEdge_[i]) continue;
-        const grid::CellBox box = grid::cellBox(*self.grid_, cells[i]);
+        if (cells[i].fill != grid::CellFill::Traced || self.leafEdge_[i] != 1) continue;
+        const grid::CellBox& box = self.boxes_[i];
         for (int y = box.rows.begin; y < box.rows.end; ++y)
           for (int x = box.columns.begin; x < box.columns.end; ++x)
             pixels.push_back(uint32_t(y) * uint32_t(image.width) + uint32_t(x));
@@ -161,6 +202,7 @@ struct Subsampler::Frame {
       taskCounters.assign(tasks, TraceCounters{});
       pool.parallelFor(tasks, [&](size_t t) {
         const size_t end = std::min(pixels.size(), (t + 1) * kEdgePixelsPerTask);
+        PointTracer tracer(queries.scene, world, request, taskCounters[t]);
         for (size_t i = t * kEdgePixelsPerTask; i < end; i += kPointLanes) {
           const int n = int(std::min<size_t>(kPointLanes, end - i));
           float xs[kPointLanes], ys[kPointLanes];
@@ -169,8 +211,7 @@ struct Subsampler::Frame {
             xs[k] = float(pixels[i + size_t(k)] % uint32_t(image.width)) + 0.5f;
             ys[k] = float(pixels[i + size_t(k)] / uint32_t(image.width)) + 0.5f;
           }
-          tracePointPacket(queries.scene, world, request, xs, ys, n, colors, nullptr,
-                           taskCounters[t]);
+          tracer.trace(xs, ys, n, colors);
           for (int k = 0; k < n; ++k)
             storeColor(&image.pixels[size_t(pixels[i + size_t(k)]) * 3], colors[k]);
         }
@@ -192,6 +233,23 @@ struct Subsampler::Frame {
     return objects;
   }
 
+  /// Whether the cell's corners saw the same objects node by node; if so,
+  /// `known` gets per node the lights they all agree on.
+  bool sameObjects(const grid::Cell& cell, std::array<uint32_t, kMaxPathNodes>& known) const {
+    const SamplePath& a = self.paths_[cell.corners[0]];
+    if (a.overflow) return false;
+    known.fill(~0u);
+    for (size_t k = 1; k < 4; ++k) {
+      const SamplePath& b = self.paths_[cell.corners[k]];
+      if (b.overflow || b.count != a.count) return false;
+      for (size_t i = 0; i < a.count; ++i) {
+        if (b.nodes[i].object != a.nodes[i].object) return false;
+        known[i] &= ~(a.nodes[i].lights ^ b.nodes[i].lights);
+      }
+    }
+    return true;
+  }
+
   /// A uniform cell's pixel against its corners' path; a pixel whose rays
   /// leave that path (an object fell between the samples) is traced fully.
   Color tracePixelPinned(int x, int y, const SamplePath& path, TraceCounters& c, size_t& strays) {
@@ -208,15 +266,39 @@ struct Subsampler::Frame {
     return detail::renderPixelWith(queries, world, request.camera, s, x, y, c);
   }
 
-  void fillTraced(size_t cellIndex, Image8& image, TraceCounters& c, size_t& strays) {
+  /// `tracer`: the task's packet tracer (fast tracer only).
+  template <class Tracer>
+  void fillTraced(size_t cellIndex, Image8& image, TraceCounters& c, size_t& strays,
+                  Tracer* tracer) {
     const grid::Cell& cell = self.grid_->cells[cellIndex];
-    const grid::CellBox box = grid::cellBox(*self.grid_, cell);
+    const grid::CellBox& box = self.boxes_[cellIndex];
+    if constexpr (kPackets) {
+      if (!self.leafEdge_[cellIndex] && settings().samplesPerAxis == 1) {
+        strays += tracer->tracePinned(self.paths_[cell.corners[grid::kTopLeft]],
+                                      box.columns.begin, box.rows.begin, box.columns.end,
+                                      box.rows.end, image);
+        return;
+      }
+    }
     auto each = [&](auto&& pixel) {
       for (int y = box.rows.begin; y < box.rows.end; ++y)
         for (int x = box.columns.begin; x < box.columns.end; ++x)
           storeColor(image.at(x, y), pixel(x, y));
     };
     const RenderSettings& s = settings();
+    if constexpr (kPackets) {
+      // An exact-fill edge whose corners saw the same objects (a shadow
+      // edge) is pinned too, with shadow rays for the lights they disagree on.
+      std::array<uint32_t, kMaxPathNodes> known;
+      if (self.leafEdge_[cellIndex] && settings().subsample.fill == UniformFill::Exact &&
+          settings().samplesPerAxis == 1 && sameObjects(cell, known)) {
+        self.leafEdge_[cellIndex] = 2;
+        strays += tracer->tracePinned(self.paths_[cell.corners[grid::kTopLeft]],
+                                      box.columns.begin, box.rows.begin, box.columns.end,
+                                      box.rows.end, image, known.data());
+        return;
+      }
+    }
     if (self.leafEdge_[cellIndex] && packetEdges()) return;  // traced by traceEdgePixels
     if (!self.leafEdge_[cellIndex]) {
       const SamplePath& path = self.paths_[cell.corners[grid::kTopLeft]];
@@ -238,11 +320,18 @@ struct Subsampler::Frame {
     const size_t tasks = taskCount(cells.size(), kCellsPerTask);
     self.chunkCounters_.assign(tasks, TraceCounters{});
     self.chunkStrays_.assign(tasks, 0);
+    self.boxes_.resize(cells.size());
     pool.parallelFor(tasks, [&](size_t t) {
       const size_t end = std::min(cells.size(), (t + 1) * kCellsPerTask);
+      std::optional<PointTracer> tracer;
+      if constexpr (kPackets) tracer.emplace(queries.scene, world, request, self.chunkCounters_[t]);
       for (size_t i = t * kCellsPerTask; i < end; ++i) {
+        self.boxes_[i] = grid::cellBox(*self.grid_, cells[i]);
         if (cells[i].fill == grid::CellFill::Traced)
-          fillTraced(i, image, self.chunkCounters_[t], self.chunkStrays_[t]);
+          fillTraced(i, image, self.chunkCounters_[t], self.chunkStrays_[t],
+                     tracer ? &*tracer : nullptr);
+        else if (cells[i].fill == grid::CellFill::Interpolate)
+          interpolateCell(*self.grid_, cells[i], self.boxes_[i], image.pixels.data());
         else
           grid::reconstructCell(*self.grid_, cells[i], &textures, image.pixels.data());
       }
@@ -270,6 +359,7 @@ void Subsampler::start(const FrameRequest& request, grid::GridFrame& g) {
   const size_t expected = 4 * baseSamples;
   nodes_.clear(), active_.clear(), nextActive_.clear(), pending_.clear(), leafEdge_.clear();
   nodes_.reserve(2 * expected), pending_.reserve(expected), leafEdge_.reserve(expected);
+  active_.reserve(expected), nextActive_.reserve(expected), outcomes_.reserve(expected);
   sampleCount_ = 0;
 
   const uint32_t span = g.cellSpan(0), bw = uint32_t(g.baseWidth), bh = uint32_t(g.baseHeight);
@@ -326,6 +416,17 @@ bool Subsampler::uniform(const Node& n) const {
 bool Subsampler::canSplit(const Node& n) const {
   if (n.level >= grid_->depth) return false;
   const grid::CellBox b = grid::cellBox(*grid_, n.x, n.y, n.level);
+  const SubsampleSettings& s = settings_->subsample;
+  if (s.edge == EdgeFill::Trace) {
+    // A mixed cell whose pixels are traced anyway traces them rather than
+    // split: with interpolation, one of at most 2 x 2 pixels (its quarters
+    // would be single pixels sampled at their corners, five more samples
+    // to learn what four traced pixels give exactly); with exact fill, one
+    // that fits a packet (its uniform quarters would be traced too).
+    if (s.fill == UniformFill::Exact ? b.pixelCount() <= kPointLanes
+                                     : b.columns.size() <= 2 && b.rows.size() <= 2)
+      return false;
+  }
   return b.x1 - b.x0 > 1 || b.y1 - b.y0 > 1;  // cells stop at about one pixel
 }
 
@@ -350,19 +451,29 @@ void Subsampler::split(uint32_t index) {
   }
 }
 
-void Subsampler::classify(uint32_t index) {
+Subsampler::Outcome Subsampler::classify(const Node& n) const {
+  if (uniform(n)) return Outcome::Uniform;
+  return canSplit(n) ? Outcome::Split : Outcome::Edge;
+}
+
+void Subsampler::apply(uint32_t index, Outcome outcome) {
   Node& n = nodes_[index];
   const SubsampleSettings& s = settings_->subsample;
-  if (uniform(n)) {
-    const bool textured = samples_[n.corners[0]].texture >= 0;
-    n.fill = s.fill == UniformFill::Exact ? grid::CellFill::Traced
-             : textured                   ? grid::CellFill::Textured
-                                          : grid::CellFill::Interpolate;
-    return;
+  switch (outcome) {
+    case Outcome::Uniform: {
+      const bool textured = samples_[n.corners[0]].texture >= 0;
+      n.fill = s.fill == UniformFill::Exact ? grid::CellFill::Traced
+               : textured                   ? grid::CellFill::Textured
+                                            : grid::CellFill::Interpolate;
+      return;
+    }
+    case Outcome::Split:
+      return split(index);
+    case Outcome::Edge:
+      n.edge = true;
+      n.fill = s.edge == EdgeFill::Trace ? grid::CellFill::Traced : grid::CellFill::Corner;
+      return;
   }
-  if (canSplit(n)) return split(index);
-  n.edge = true;
-  n.fill = s.edge == EdgeFill::Trace ? grid::CellFill::Traced : grid::CellFill::Corner;
 }
 
 void Subsampler::emitLeaves(uint32_t index) {
@@ -387,9 +498,17 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
     // This pass splits cells of one level: their new points are that
     // level's, spaced half a cell apart.
     const int level = nodes_[active_.front()].level;
-    shared_.reset(active_.size() / 2, std::max(0, grid.depth - level - 1));
     auto splitStart = Clock::now();
-    for (uint32_t n : active_) classify(n);
+    // Decide every cell of the level on the pool, then make the splits in
+    // order (the grid's canonical sample order) with their shared points.
+    outcomes_.resize(active_.size());
+    pool.parallelFor(taskCount(active_.size(), kClassifyPerTask), [&](size_t t) {
+      const size_t end = std::min(active_.size(), (t + 1) * kClassifyPerTask);
+      for (size_t i = t * kClassifyPerTask; i < end; ++i) outcomes_[i] = classify(nodes_[active_[i]]);
+    });
+    const size_t splits = size_t(std::count(outcomes_.begin(), outcomes_.end(), Outcome::Split));
+    shared_.reset(4 * splits, std::max(0, grid.depth - level - 1));  // up to 4 shared points each
+    for (size_t i = 0; i < active_.size(); ++i) apply(active_[i], outcomes_[i]);
     stats.splitMs += millisecondsSince(splitStart);
     stats.deepestLevel = nodes_[active_.back()].level;
     frame.tracePending();
@@ -405,10 +524,15 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
   stats.sampleMs = millisecondsSince(sampleStart);
 
   auto fillStart = Clock::now();
-  if (!(cancel && cancel->cancelled())) frame.fill(image);
+  if (!(cancel && cancel->cancelled())) {
+    frame.fill(image);
+  } else {  // the frame is abandoned: its grid stays whole, its pixels partial
+    boxes_.resize(grid.cells.size());
+    for (size_t i = 0; i < grid.cells.size(); ++i) boxes_[i] = grid::cellBox(grid, grid.cells[i]);
+  }
   for (size_t i = 0; i < grid.cells.size(); ++i) {
     const grid::Cell& cell = grid.cells[i];
-    const size_t pixels = size_t(grid::cellBox(grid, cell).pixelCount());
+    const size_t pixels = size_t(boxes_[i].pixelCount());
     ++stats.cellsByFill[size_t(cell.fill)];
     if (cell.fill != grid::CellFill::Traced) {
       stats.pixelsInterpolated += pixels;
@@ -425,9 +549,9 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
 }
 
 void Subsampler::copyTracedPixels(const Image8& image, grid::GridFrame& grid) const {
-  for (const grid::Cell& cell : grid.cells) {
-    if (cell.fill != grid::CellFill::Traced) continue;
-    const grid::CellBox box = grid::cellBox(grid, cell);
+  for (size_t i = 0; i < grid.cells.size(); ++i) {
+    if (grid.cells[i].fill != grid::CellFill::Traced) continue;
+    const grid::CellBox& box = boxes_[i];
     for (int y = box.rows.begin; y < box.rows.end; ++y) {
       const uint8_t* row = image.at(box.columns.begin, y);
       grid.tracedPixels.insert(grid.tracedPixels.end(), row, row + size_t(box.columns.size()) * 3);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grid/cell_geometry.h"
 #include "grid/grid_frame.h"
 #include "grid/lattice_index.h"
 #include "render/core/cancel.h"
@@ -54,7 +55,11 @@ class Subsampler {
   bool uniform(const Node& n) const;
   bool canSplit(const Node& n) const;
   void split(uint32_t node);
-  void classify(uint32_t node);
+  /// What a cell of the active level becomes: uniform (its fill), split,
+  /// or mixed at the limit. Reads only; run on many cells at once.
+  enum class Outcome : uint8_t { Uniform, Split, Edge };
+  Outcome classify(const Node& n) const;
+  void apply(uint32_t node, Outcome outcome);
   void emitLeaves(uint32_t node);
   void copyTracedPixels(const Image8& image, grid::GridFrame& grid) const;
 
@@ -62,6 +67,7 @@ class Subsampler {
   grid::GridFrame* grid_ = nullptr;
   std::vector<Node> nodes_;
   std::vector<uint32_t> active_, nextActive_;
+  std::vector<Outcome> outcomes_;  // per active cell
   std::vector<uint32_t> pending_;  // samples still to trace
   // Per sample, by index; sized for the largest frame so far (sampleCount_ used).
   size_t sampleCount_ = 0;
@@ -70,6 +76,7 @@ class Subsampler {
   std::vector<SamplePath> paths_;
   std::vector<SampleKey> keys_;
   std::vector<uint8_t> leafEdge_;  // per grid cell: edge-traced (else exact, when Traced)
+  std::vector<grid::CellBox> boxes_;  // per grid cell: its pixels
   grid::LatticeIndex shared_;
   std::vector<TraceCounters> chunkCounters_;
   std::vector<size_t> chunkStrays_;

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "grid/canonical_order.h"
+#include "grid/cell_geometry.h"
 #include "grid/grid_codec.h"
 #include "grid/reconstruct.h"
 #include "render/core/renderer.h"
@@ -81,12 +82,28 @@ TEST(Subsample, UniformRegionInterpolatesWithoutSplitting) {
 
 TEST(Subsample, ObjectEdgeSplitsToTheDepthLimit) {
   auto scene = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}});
+  // Base cells of 8 x 8 pixels, depth 3: filled from a corner, the edge
+  // splits down to single pixels.
+  FrameRequest filled = request(true, 3);
+  filled.settings.subsample.edge = EdgeFill::Fill;
+  Rendered corner = render(scene, filled);
+  EXPECT_EQ(sub(corner).deepestLevel, 3);
+  size_t pixelCells = 0;
+  for (const grid::Cell& c : corner.out.grid.cells) pixelCells += c.level == 3;
+  EXPECT_GT(pixelCells, 20u);  // the ball's outline is about 100 pixels long
+  // Traced, it stops at cells of 2 x 2 pixels and traces their pixels.
   Rendered g = render(scene, request(true, 3));
-  EXPECT_EQ(sub(g).deepestLevel, 3);
+  EXPECT_EQ(sub(g).deepestLevel, 2);
   EXPECT_GT(sub(g).edgeCells, 0u);
   size_t atLimit = 0;
-  for (const grid::Cell& c : g.out.grid.cells) atLimit += c.level == 3;
-  EXPECT_GT(atLimit, 20u);  // the ball's outline is about 100 pixels long
+  for (size_t i = 0; i < g.out.grid.cells.size(); ++i) {
+    const grid::Cell& c = g.out.grid.cells[i];
+    if (c.level != 2) continue;
+    EXPECT_EQ(grid::cellBox(g.out.grid, c).pixelCount(), 4);
+    atLimit += c.fill == grid::CellFill::Traced;
+  }
+  EXPECT_GT(atLimit, 20u);
+  EXPECT_EQ(sub(g).pixelsTraced, 4 * sub(g).edgeCells);
   EXPECT_GT(g.out.grid.cells.size(), 20u * 15u);
   // Edge cells are traced, so the outline is as sharp as at full quality;
   // only the shading inside the ball is interpolated.
@@ -199,6 +216,22 @@ TEST(Subsample, ReferenceAndFastTracersMakeTheSameGrid) {
   Rendered a = render(scene, fast), b = render(scene, reference);
   EXPECT_EQ(a.out.grid.cells.size(), b.out.grid.cells.size());
   EXPECT_GE(fractionWithin(a.out.image, b.out.image, 1), 0.999);
+}
+
+TEST(Subsample, ExactFillOfBothTracersAgrees) {
+  // The fast tracer fills exact cells in packets pinned to the corners'
+  // path, the reference one pixel by pixel (PinnedPolicy).
+  auto scene = floorScene({{"key", {-3, 9, 2}, {1, 0.9f, 0.8f}, 1, {}},
+                           {"fill", {4, 6, -2}, {0.3f, 0.4f, 0.9f}, 0.6f, {}}},
+                          true, 0.3f);
+  FrameRequest fast = request(true), reference = request(true);
+  fast.settings.subsample.fill = reference.settings.subsample.fill = UniformFill::Exact;
+  reference.settings.tracer = TracerKind::Reference;
+  Rendered a = render(scene, fast), b = render(scene, reference);
+  EXPECT_EQ(a.out.grid.cells.size(), b.out.grid.cells.size());
+  EXPECT_GT(sub(a).exactCells, 0u);
+  EXPECT_GE(fractionWithin(a.out.image, b.out.image, 1), 0.999);
+  EXPECT_GE(fractionWithin(a.out.image, render(scene, request(false)).out.image, 1), 0.999);
 }
 
 TEST(Subsample, ScaleTracesFewerPixelsAndBlowsThemUp) {
