@@ -8,6 +8,7 @@ add_library(paprsek_grid STATIC
   grid_codec.cpp
   reconstruct.cpp
   texture_bitmap.cpp
+  traced_prediction.cpp
   validate.cpp
   zstd_frame.cpp)
 target_include_directories(paprsek_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

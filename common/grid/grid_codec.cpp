@@ -7,6 +7,7 @@
 
 #include "grid/canonical_order.h"
 #include "grid/sample_prediction.h"
+#include "grid/traced_prediction.h"
 #include "grid/validate.h"
 #include "grid/zstd_frame.h"
 
@@ -14,7 +15,7 @@ namespace paprsek::grid {
 namespace {
 
 constexpr uint8_t kMagic[4] = {'P', 'G', 'R', 'D'};
-constexpr uint8_t kVersion = 2;  // 2: sample values predicted from earlier samples
+constexpr uint8_t kVersion = 3;  // 2: samples predicted; 3: traced pixels too
 constexpr float kFixedScale = 4096.0f;
 
 constexpr float kCoordinateScale = 65536.0f;
@@ -170,7 +171,7 @@ std::vector<uint8_t> encodeGrid(const GridFrame& g) {
               valuesOf(g.samples, [](const Sample& s) { return coordinateToFixed(s.v); }));
   writeColors(w, texturedOnly, g.samples, &Sample::modulate);
   writeColors(w, texturedOnly, g.samples, &Sample::add);
-  w.bytes(g.tracedPixels);
+  w.bytes(tracedResiduals(g));
   return zstdCompress(w.data(), "grid");
 }
 
@@ -226,6 +227,7 @@ GridFrame decodeGrid(std::span<const uint8_t> bytes) {
   r.bytes(traced, g.tracedPixels);
   if (r.left() != 0) throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
   if (auto error = validate(g)) throw GridCodecError("grid: " + *error);
+  restoreTracedPixels(g);  // the residuals, now that the cells are known to be sound
   return g;
 }
 

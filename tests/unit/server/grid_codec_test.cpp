@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "grid/canonical_order.h"
@@ -57,6 +58,17 @@ TEST(GridCodec, SmoothSamplesCostLittle) {
   EXPECT_LT(wire.size(), g.samples.size() / 4) << wire.size();
 }
 
+TEST(GridCodec, TracedPixelsSurviveWhateverTheirCornersHold) {
+  GridFrame g = gradient(3, 2);
+  g.cells[1].fill = CellFill::Traced;              // 4x4 pixels
+  g.samples[1].color = {0.1234567f, -2.0f, 1e9f};  // unquantised, negative, huge
+  g.samples[2].color = {std::nanf(""), 0.5f, 1.0f};
+  for (int i = 0; i < 16 * 3; ++i) g.tracedPixels.push_back(uint8_t(i * 37));
+  const GridFrame back = decodeGrid(encodeGrid(g));
+  EXPECT_EQ(back.tracedPixels, g.tracedPixels);
+  EXPECT_EQ(back.cells, g.cells);
+}
+
 TEST(GridCodec, EveryTruncationIsRefusedWithAReason) {
   const std::vector<uint8_t> wire = encodeGrid(loadGridFiles(kVectors / "mirrors").grid);
   for (size_t n = 0; n < wire.size(); n += 97) {
@@ -71,7 +83,7 @@ TEST(GridCodec, RefusesAGridOfAnotherVersion) {
     decodeGrid(zstdCompress(raw, "test"));
     FAIL() << "a version 1 grid decoded";
   } catch (const GridCodecError& e) {
-    EXPECT_NE(std::string(e.what()).find("version 1, expected 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("version 1, expected 3"), std::string::npos) << e.what();
   }
 }
 

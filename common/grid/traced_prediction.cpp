@@ -1,0 +1,55 @@
+#include "grid/traced_prediction.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grid/cell_geometry.h"
+#include "grid/grid_codec.h"
+
+namespace paprsek::grid {
+namespace {
+
+// A channel as it travels (grid_codec.h: a multiple of 1/4096) and then as
+// the byte a reconstruction stores, round(255 c) clamped, in integers.
+uint8_t byteOf(float channel) {
+  const int64_t fixed = std::lround(double(quantizeChannel(channel)) * 4096.0);
+  return uint8_t(std::clamp<int64_t>((fixed * 255 + 2048) / 4096, 0, 255));
+}
+
+/// Calls each(offset, predicted) for every channel of every traced pixel,
+/// offset being its index in grid.tracedPixels.
+template <class Each>
+void forEachTracedChannel(const GridFrame& g, Each&& each) {
+  size_t at = 0;
+  for (const Cell& c : g.cells) {
+    if (c.fill != CellFill::Traced) continue;
+    const CellBox box = cellBox(g, c);
+    const int w = box.columns.size(), h = box.rows.size();
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        // The nearest corner: the quadrant of the cell the pixel is in.
+        const int corner = (2 * i >= w ? kTopRight : kTopLeft) + (2 * j >= h ? 2 : 0);
+        const Rgb& color = g.samples[c.corners[size_t(corner)]].color;
+        each(at++, byteOf(color.r));
+        each(at++, byteOf(color.g));
+        each(at++, byteOf(color.b));
+      }
+  }
+}
+
+}  // namespace
+
+std::vector<uint8_t> tracedResiduals(const GridFrame& g) {
+  std::vector<uint8_t> out(g.tracedPixels.size());
+  forEachTracedChannel(
+      g, [&](size_t at, uint8_t predicted) { out[at] = uint8_t(g.tracedPixels[at] - predicted); });
+  return out;
+}
+
+void restoreTracedPixels(GridFrame& g) {
+  forEachTracedChannel(g, [&](size_t at, uint8_t predicted) {
+    g.tracedPixels[at] = uint8_t(g.tracedPixels[at] + predicted);
+  });
+}
+
+}  // namespace paprsek::grid
