@@ -7,6 +7,7 @@ add_library(paprsek_common STATIC
   protocol/client_codec.cpp
   protocol/error.cpp
   protocol/header.cpp
+  protocol/jpeg_baseline.cpp
   protocol/message_type.cpp
   protocol/server_codec.cpp
   protocol/settings.cpp
@@ -17,5 +18,11 @@ add_library(paprsek_common STATIC
   protocol/wire_writer.cpp)
 target_include_directories(paprsek_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paprsek_common PUBLIC paprsek_options PRIVATE OpenSSL::Crypto)
+
+# Connecting a TCP client socket within a deadline (POSIX), for the probe
+# and the client.
+add_library(paprsek_tcp STATIC net/tcp_connect.cpp)
+target_include_directories(paprsek_tcp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(paprsek_tcp PUBLIC paprsek_options)
 
 add_subdirectory(grid)

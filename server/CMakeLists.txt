@@ -73,6 +73,7 @@ add_library(paprsek_net STATIC
   net/asio_impl.cpp
   net/auth_limiter.cpp
   net/encoder_stage.cpp
+  net/scene_assets.cpp
   net/scene_catalog.cpp
   net/scheduler.cpp
   net/server.cpp
@@ -96,16 +97,18 @@ target_compile_definitions(paprsek-server PRIVATE PAPRSEK_SCENES_DIR="${PROJECT_
 # The probe's connection library (blocking sockets, no Asio), shared by
 # paprsek-probe and the integration tests.
 add_library(paprsek_probe STATIC
+  probe/asset_assembler.cpp
   probe/camera_script.cpp
   probe/client.cpp
   probe/connection.cpp
+  probe/grid_image.cpp
   probe/jpeg_decode.cpp
   probe/report.cpp
   probe/run.cpp
   probe/soak.cpp)
 target_include_directories(paprsek_probe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(paprsek_probe PUBLIC paprsek_common paprsek_texture
-  nlohmann_json::nlohmann_json PRIVATE libjpeg-turbo::turbojpeg)
+target_link_libraries(paprsek_probe PUBLIC paprsek_common paprsek_grid paprsek_texture
+  nlohmann_json::nlohmann_json PRIVATE paprsek_tcp libjpeg-turbo::turbojpeg)
 
 add_executable(paprsek-probe apps/probe_main.cpp)
 target_link_libraries(paprsek-probe PRIVATE paprsek_probe CLI11::CLI11)

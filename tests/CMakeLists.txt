@@ -14,6 +14,7 @@ gtest_discover_tests(paprsek_server_tests DISCOVERY_TIMEOUT 60)
 
 # --- protocol and integration tests (begin)
 add_executable(paprsek_common_tests
+  unit/common/grid_messages_test.cpp
   unit/common/header_test.cpp
   unit/common/hmac_test.cpp
   unit/common/messages_test.cpp
@@ -29,6 +30,7 @@ add_executable(paprsek_integration_tests
   integration/backpressure_test.cpp
   integration/bad_input_test.cpp
   integration/deadlines_test.cpp
+  integration/grid_stream_test.cpp
   integration/handshake_test.cpp
   integration/harness.cpp
   integration/lifecycle_test.cpp
@@ -36,6 +38,7 @@ add_executable(paprsek_integration_tests
   integration/multi_client_test.cpp
   integration/process.cpp
   integration/refinement_test.cpp
+  integration/scene_assets_test.cpp
   integration/settings_test.cpp
   integration/shutdown_and_probe_test.cpp
   integration/wire_convert_test.cpp)

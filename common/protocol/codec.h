@@ -27,6 +27,14 @@ std::vector<uint8_t> encode(const AuthChallenge& m);
 std::vector<uint8_t> encode(const Frame& m);
 /// A Frame without copying the JPEG into a Frame value first.
 std::vector<uint8_t> encodeFrame(const FrameInfo& info, std::span<const uint8_t> jpeg);
+std::vector<uint8_t> encode(const GridFrame& m);
+/// A GridFrame without copying the grid bytes into a GridFrame value first.
+std::vector<uint8_t> encodeGridFrame(const FrameInfo& info, std::span<const uint8_t> grid);
+std::vector<uint8_t> encode(const SceneAsset& m);
+std::vector<uint8_t> encode(const SceneAssetChunk& m);
+/// A SceneAssetChunk of `bytes` without copying them first.
+std::vector<uint8_t> encodeSceneAssetChunk(uint16_t sceneIndex, uint16_t textureId, uint32_t offset,
+                                           std::span<const uint8_t> bytes);
 std::vector<uint8_t> encode(const Stats& m);
 std::vector<uint8_t> encode(const Pong& m);
 std::vector<uint8_t> encode(const Error& m);

@@ -34,7 +34,7 @@ const MessageTypeInfo& checkHeader(const Header& h, Direction direction) {
   if (!info) throw ProtocolError(ErrorCode::UnknownType, h.type, name + ": unknown message type");
   if (info->reserved)
     throw ProtocolError(ErrorCode::UnknownType, h.type,
-                        name + ": reserved for grid mode, not used by protocol version 1");
+                        name + ": reserved, not used by protocol version 1");
   if (info->direction != direction)
     throw ProtocolError(ErrorCode::UnknownType, h.type,
                         name + (direction == Direction::ClientToServer

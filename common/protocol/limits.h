@@ -26,6 +26,14 @@ inline constexpr size_t kProofSize = 32;
 /// Capability bits (Hello: what the client can show; Welcome: what the
 /// server can stream).
 inline constexpr uint32_t kCapJpeg = 1u << 0;
-inline constexpr uint32_t kCapGrid = 1u << 1;  // coming with grid mode
+inline constexpr uint32_t kCapGrid = 1u << 1;
+
+/// Scene assets (grid mode textures): an asset's total bytes, the bytes one
+/// SceneAssetChunk carries (its payload cap less its fixed fields) and the
+/// textures one scene may have.
+inline constexpr uint32_t kMaxAssetBytes = 64u << 20;
+inline constexpr uint32_t kAssetChunkFixedSize = 2 + 2 + 4;
+inline constexpr uint32_t kMaxAssetChunkData = (1u << 20) - kAssetChunkFixedSize;
+inline constexpr uint16_t kMaxSceneAssets = 1024;
 
 }  // namespace paprsek::proto

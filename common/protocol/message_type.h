@@ -22,9 +22,9 @@ enum class MessageType : uint16_t {
   Welcome = 0x8001,
   AuthChallenge = 0x8002,
   Frame = 0x8010,
-  GridFrame = 0x8011,        // reserved: coming with grid mode
-  SceneAsset = 0x8012,       // reserved: coming with grid mode (texture descriptor)
-  SceneAssetChunk = 0x8013,  // reserved: coming with grid mode (texture bytes)
+  GridFrame = 0x8011,        // a draft as the adaptive grid (grid mode)
+  SceneAsset = 0x8012,       // a texture's descriptor (grid mode)
+  SceneAssetChunk = 0x8013,  // a run of a texture's bytes (grid mode)
   Stats = 0x8020,
   Pong = 0x8030,
   Error = 0x80FF,
@@ -37,7 +37,7 @@ struct MessageTypeInfo {
   const char* name;
   Direction direction;
   uint32_t maxPayload;  // bytes
-  bool reserved;        // defined, not yet sent by protocol 1
+  bool reserved;        // defined, not sent by this protocol version
 };
 
 /// The table of every defined type.

@@ -113,6 +113,36 @@ struct Frame {
   bool operator==(const Frame&) const = default;
 };
 
+/// A frame as the adaptive grid (grid mode drafts): the same frame
+/// information as Frame, then the grid in its wire form (docs/GRID.md).
+struct GridFrame {
+  FrameInfo info;
+  std::vector<uint8_t> grid;  // grid::encodeGrid bytes
+  bool operator==(const GridFrame&) const = default;
+};
+
+/// Describes one texture of a scene, sent before its chunks in grid mode.
+/// Its bytes are the texture's grid::encodeTextureBitmap form, split into
+/// chunkCount SceneAssetChunks in order.
+struct SceneAsset {
+  uint16_t sceneIndex = 0;    // the scene the texture belongs to
+  uint16_t textureId = 0;     // the id the scene's grids use, < textureCount
+  uint16_t textureCount = 1;  // textures of the scene, all sent in id order
+  uint32_t byteSize = 0;      // total bytes, 1..kMaxAssetBytes
+  uint32_t chunkCount = 0;    // chunks that carry them
+  bool operator==(const SceneAsset&) const = default;
+};
+
+/// A run of an asset's bytes; the chunks of one asset follow its
+/// SceneAsset, back to back, offsets increasing from 0.
+struct SceneAssetChunk {
+  uint16_t sceneIndex = 0;
+  uint16_t textureId = 0;
+  uint32_t offset = 0;         // of the first byte within the asset
+  std::vector<uint8_t> bytes;  // 1..kMaxAssetChunkData
+  bool operator==(const SceneAssetChunk&) const = default;
+};
+
 struct StatEntry {
   uint16_t key = 0;  // StatKey; unknown keys are kept, not rejected
   Value value;
@@ -138,6 +168,7 @@ struct Error {
   bool operator==(const Error&) const = default;
 };
 
-using ServerMessage = std::variant<Welcome, AuthChallenge, Frame, Stats, Pong, Error>;
+using ServerMessage = std::variant<Welcome, AuthChallenge, Frame, Stats, Pong, Error, GridFrame,
+                                   SceneAsset, SceneAssetChunk>;
 
 }  // namespace paprsek::proto

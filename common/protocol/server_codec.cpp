@@ -1,6 +1,7 @@
 // Server-to-client messages: encoding and validating decoding.
 
 #include <algorithm>
+#include <iterator>
 
 #include "protocol/codec.h"
 #include "protocol/message_builder.h"
@@ -88,6 +89,65 @@ Frame readFrame(WireReader& r) {
   return m;
 }
 
+GridFrame readGridFrame(WireReader& r) {
+  GridFrame m;
+  m.info = readFrameInfo(r);
+  if (r.remaining() == 0) r.fail(ErrorCode::Malformed, "no grid data");
+  auto grid = r.rest();
+  m.grid.assign(grid.begin(), grid.end());
+  return m;
+}
+
+uint32_t fewestChunks(uint32_t byteSize) {
+  return (byteSize + kMaxAssetChunkData - 1) / kMaxAssetChunkData;
+}
+
+SceneAsset readSceneAsset(WireReader& r) {
+  SceneAsset m;
+  m.sceneIndex = r.u16();
+  m.textureId = r.u16();
+  m.textureCount = r.u16();
+  m.byteSize = r.u32();
+  m.chunkCount = r.u32();
+  r.expectEnd();
+  if (m.textureCount == 0 || m.textureCount > kMaxSceneAssets)
+    r.fail(ErrorCode::InvalidValue, "texture count: expected 1.." +
+                                        std::to_string(kMaxSceneAssets) + ", got " +
+                                        std::to_string(m.textureCount));
+  if (m.textureId >= m.textureCount)
+    r.fail(ErrorCode::InvalidValue, "texture id " + std::to_string(m.textureId) +
+                                        " not below the texture count " +
+                                        std::to_string(m.textureCount));
+  if (m.byteSize == 0 || m.byteSize > kMaxAssetBytes)
+    r.fail(ErrorCode::InvalidValue, "byte size: expected 1.." + std::to_string(kMaxAssetBytes) +
+                                        ", got " + std::to_string(m.byteSize));
+  if (m.chunkCount < fewestChunks(m.byteSize) || m.chunkCount > m.byteSize)
+    r.fail(ErrorCode::InvalidValue,
+           "chunk count: expected " + std::to_string(fewestChunks(m.byteSize)) + ".." +
+               std::to_string(m.byteSize) + " for " + std::to_string(m.byteSize) + " bytes, got " +
+               std::to_string(m.chunkCount));
+  return m;
+}
+
+SceneAssetChunk readSceneAssetChunk(WireReader& r) {
+  SceneAssetChunk m;
+  m.sceneIndex = r.u16();
+  m.textureId = r.u16();
+  if (m.textureId >= kMaxSceneAssets)
+    r.fail(ErrorCode::InvalidValue, "texture id " + std::to_string(m.textureId) +
+                                        " over the limit of " + std::to_string(kMaxSceneAssets));
+  m.offset = r.u32();
+  if (r.remaining() == 0) r.fail(ErrorCode::Malformed, "no asset bytes");
+  if (uint64_t(m.offset) + r.remaining() > kMaxAssetBytes)
+    r.fail(ErrorCode::InvalidValue, "bytes " + std::to_string(m.offset) + ".." +
+                                        std::to_string(uint64_t(m.offset) + r.remaining()) +
+                                        " past the asset limit of " +
+                                        std::to_string(kMaxAssetBytes));
+  auto bytes = r.rest();
+  m.bytes.assign(bytes.begin(), bytes.end());
+  return m;
+}
+
 Stats readStats(WireReader& r) {
   Stats m;
   m.frameNumber = r.u32();
@@ -161,6 +221,45 @@ std::vector<uint8_t> encodeFrame(const FrameInfo& info, std::span<const uint8_t>
 
 std::vector<uint8_t> encode(const Frame& m) { return encodeFrame(m.info, m.jpeg); }
 
+std::vector<uint8_t> encodeGridFrame(const FrameInfo& info, std::span<const uint8_t> grid) {
+  return buildMessage(
+      MessageType::GridFrame,
+      [&](WireWriter& w) {
+        writeFrameInfo(w, info);
+        w.bytes(grid);
+      },
+      kFrameInfoSize + grid.size());
+}
+
+std::vector<uint8_t> encode(const GridFrame& m) { return encodeGridFrame(m.info, m.grid); }
+
+std::vector<uint8_t> encode(const SceneAsset& m) {
+  return buildMessage(MessageType::SceneAsset, [&](WireWriter& w) {
+    w.u16(m.sceneIndex);
+    w.u16(m.textureId);
+    w.u16(m.textureCount);
+    w.u32(m.byteSize);
+    w.u32(m.chunkCount);
+  });
+}
+
+std::vector<uint8_t> encodeSceneAssetChunk(uint16_t sceneIndex, uint16_t textureId, uint32_t offset,
+                                           std::span<const uint8_t> bytes) {
+  return buildMessage(
+      MessageType::SceneAssetChunk,
+      [&](WireWriter& w) {
+        w.u16(sceneIndex);
+        w.u16(textureId);
+        w.u32(offset);
+        w.bytes(bytes);
+      },
+      kAssetChunkFixedSize + bytes.size());
+}
+
+std::vector<uint8_t> encode(const SceneAssetChunk& m) {
+  return encodeSceneAssetChunk(m.sceneIndex, m.textureId, m.offset, m.bytes);
+}
+
 std::vector<uint8_t> encode(const Stats& m) {
   return buildMessage(MessageType::Stats, [&](WireWriter& w) {
     w.u32(m.frameNumber);
@@ -192,9 +291,11 @@ std::vector<uint8_t> encode(const ServerMessage& m) {
 }
 
 MessageType typeOf(const ServerMessage& m) {
-  static constexpr MessageType kTypes[] = {MessageType::Welcome, MessageType::AuthChallenge,
-                                           MessageType::Frame,   MessageType::Stats,
-                                           MessageType::Pong,    MessageType::Error};
+  static constexpr MessageType kTypes[] = {
+      MessageType::Welcome,   MessageType::AuthChallenge, MessageType::Frame,
+      MessageType::Stats,     MessageType::Pong,          MessageType::Error,
+      MessageType::GridFrame, MessageType::SceneAsset,    MessageType::SceneAssetChunk};
+  static_assert(std::size(kTypes) == std::variant_size_v<ServerMessage>);
   return kTypes[m.index()];
 }
 
@@ -216,6 +317,12 @@ ServerMessage decodeServerMessage(MessageType type, std::span<const uint8_t> pay
     }
     case MessageType::Error:
       return readError(r);
+    case MessageType::GridFrame:
+      return readGridFrame(r);
+    case MessageType::SceneAsset:
+      return readSceneAsset(r);
+    case MessageType::SceneAssetChunk:
+      return readSceneAssetChunk(r);
     default:
       break;
   }

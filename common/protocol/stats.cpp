@@ -36,6 +36,24 @@ std::string statName(uint16_t key) {
       return "frames_dropped";
     case StatKey::Clients:
       return "clients";
+    case StatKey::FrameBytes:
+      return "frame_bytes";
+    case StatKey::AssetBytes:
+      return "asset_bytes";
+    case StatKey::StreamMode:
+      return "stream_mode";
+    case StatKey::GridWidth:
+      return "grid_width";
+    case StatKey::GridHeight:
+      return "grid_height";
+    case StatKey::GridDepth:
+      return "grid_depth";
+    case StatKey::GridSamples:
+      return "grid_samples";
+    case StatKey::GridCells:
+      return "grid_cells";
+    case StatKey::GridTracedPixels:
+      return "grid_traced_pixels";
   }
   char text[16];
   std::snprintf(text, sizeof text, "stat_0x%04x", unsigned(key));

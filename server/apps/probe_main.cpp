@@ -17,6 +17,7 @@ using namespace paprsek::probe;
 struct Flags {
   std::string size;
   std::optional<int> quality;
+  std::string mode;
   std::vector<std::string> set;
   std::string camera;
   std::string path = "still";
@@ -114,6 +115,7 @@ RunOptions buildOptions(const Flags& f, RunOptions o) {
   }
   if (f.quality)
     o.settings.push_back(setting("jpeg_quality=" + std::to_string(*f.quality), "--quality"));
+  if (!f.mode.empty()) o.settings.push_back(setting("stream_mode=" + f.mode, "--mode"));
   for (const std::string& s : f.set) o.settings.push_back(setting(s, "--set"));
   if (!f.camera.empty()) o.camera = parsePose(f.camera);
   o.script = script(f, o);
@@ -134,6 +136,8 @@ int main(int argc, char** argv) {
   app.add_option("--scene", o.scene, "Switch to this scene (a name or an index)");
   app.add_option("--size", f.size, "Frame size WIDTHxHEIGHT");
   app.add_option("--quality", f.quality, "JPEG quality")->check(CLI::Range(1, 100));
+  app.add_option("--mode", f.mode, "Stream mode: jpeg or grid (grid drafts are reconstructed)")
+      ->check(CLI::IsMember({"jpeg", "grid"}));
   app.add_option("--set", f.set, "A setting NAME=VALUE (repeatable; docs/PROTOCOL.md)");
   app.add_option("--camera", f.camera, "Start camera ex,ey,ez,tx,ty,tz (default: the scene's)");
   app.add_option("--path", f.path, "Camera path: still or orbit")

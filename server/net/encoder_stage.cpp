@@ -3,6 +3,7 @@
 #include <chrono>
 #include <optional>
 
+#include "grid/grid_codec.h"
 #include "stream/jpeg_encoder.h"
 
 namespace paprsek::net {
@@ -38,7 +39,7 @@ void EncoderStage::stop() {
 }
 
 void EncoderStage::run() {
-  std::vector<uint8_t> jpeg;  // this thread's output buffer, reused
+  std::vector<uint8_t> out;  // this thread's JPEG buffer, reused
   for (;;) {
     std::optional<Item> item;  // a RenderJob has no empty state
     {
@@ -49,18 +50,21 @@ void EncoderStage::run() {
       queue_.pop_front();
     }
     changed_.notify_all();
-    encode(*item, jpeg);
+    encode(*item, out);
   }
 }
 
-void EncoderStage::encode(Item& item, std::vector<uint8_t>& jpeg) {
+void EncoderStage::encode(Item& item, std::vector<uint8_t>& out) {
   auto& [client, job] = item;
   try {
     auto start = std::chrono::steady_clock::now();
-    stream::encodeJpeg420(job.buffers->image, job.jpegQuality, jpeg);
+    if (job.grid)
+      out = grid::encodeGrid(job.buffers->grid);
+    else
+      stream::encodeJpeg420(job.buffers->image, job.jpegQuality, out);
     double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    client->encoded(job, jpeg, ms);
+    client->encoded(job, out, ms);
   } catch (const std::exception& e) {
     client->failed(job, false, proto::ErrorCode::Internal, std::string("encoding: ") + e.what());
   } catch (...) {

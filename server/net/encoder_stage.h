@@ -1,6 +1,7 @@
 #pragma once
-// The encoding stage: a thread that compresses rendered frames while the
-// scheduler renders the next one, fed through a small bounded queue (the
+// The encoding stage: a thread that compresses rendered frames (JPEG, or
+// the grid's wire form for grid mode drafts) while the scheduler renders
+// the next one, fed through a small bounded queue (the
 // scheduler waits when it is full, so nothing piles up).
 
 #include <condition_variable>
@@ -30,7 +31,7 @@ class EncoderStage {
  private:
   using Item = std::pair<std::shared_ptr<StreamClient>, RenderJob>;
   void run();
-  static void encode(Item& item, std::vector<uint8_t>& jpeg);
+  static void encode(Item& item, std::vector<uint8_t>& out);
 
   size_t capacity_;
   std::mutex mutex_;

@@ -28,6 +28,7 @@ struct RenderJob {
   FrameRequest request;
   proto::FrameInfo info;  // all but the times, filled when taken
   int jpegQuality = 85;
+  bool grid = false;           // sent as a GridFrame (a grid mode draft), else as a JPEG Frame
   uint64_t changeVersion = 0;  // the client's state this job was taken for
   uint64_t configVersion = 0;
   Renderer* renderer = nullptr;
@@ -47,7 +48,8 @@ class StreamClient {
   /// its credit and buffer.
   virtual bool rendered(RenderJob& job) = 0;
   /// After encoding, on the encoder thread: queue the frame for sending.
-  virtual void encoded(RenderJob& job, std::span<const uint8_t> jpeg, double encodeMs) = 0;
+  /// `encoded` is the JPEG, or the grid's wire form for a grid job.
+  virtual void encoded(RenderJob& job, std::span<const uint8_t> encoded, double encodeMs) = 0;
   /// The job ended early: rendering (duringRender) or encoding threw, or
   /// the server is stopping. The client reports `code` and closes.
   virtual void failed(RenderJob& job, bool duringRender, proto::ErrorCode code,

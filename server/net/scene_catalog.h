@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "net/scene_assets.h"
 #include "render/scene/scene.h"
 
 namespace paprsek::net {
@@ -15,6 +16,7 @@ struct CatalogScene {
   std::string name;
   std::filesystem::path path;
   std::shared_ptr<const Scene> scene;
+  std::shared_ptr<SceneAssets> assets = std::make_shared<SceneAssets>();  // grid mode textures
 };
 
 class SceneCatalog {

@@ -11,7 +11,7 @@ namespace {
 
 std::vector<uint8_t> welcomeMessage(const SceneCatalog& catalog, const std::string& name) {
   proto::Welcome w;
-  w.capabilities = proto::kCapJpeg;
+  w.capabilities = proto::kCapJpeg | proto::kCapGrid;
   w.currentScene = uint16_t(catalog.initialIndex());
   w.serverName = name;
   for (size_t i = 0; i < catalog.size(); ++i) {

@@ -94,6 +94,7 @@ asio::awaitable<void> Session::handshake() {
                         "Hello: protocol version " + std::to_string(hello->version) +
                             " not supported; this server speaks version " +
                             std::to_string(proto::kProtocolVersion));
+  clientCapabilities_ = hello->capabilities;
   if (context_.token) co_await authenticate();
   welcomed_ = true;
   armDeadline(context_.limits.idle, "no message for " + ms(context_.limits.idle) +
@@ -181,12 +182,14 @@ std::optional<RenderJob> Session::takeJob(Clock::time_point now, Clock::time_poi
 
 bool Session::rendered(RenderJob& job) { return stream_.rendered(job); }
 
-void Session::encoded(RenderJob& job, std::span<const uint8_t> jpeg, double encodeMs) {
-  auto messages = stream_.finishFrame(job, jpeg, encodeMs);
+void Session::encoded(RenderJob& job, std::span<const uint8_t> encoded, double encodeMs) {
+  auto finished = stream_.finishFrame(job, encoded, encodeMs);
   context_.scheduler.notify();  // the job's buffer is free again
-  if (!messages) return;
-  asio::post(strand_, [self = shared_from_this(), m = std::move(*messages)]() mutable {
-    for (auto& message : m) self->send(std::move(message));
+  if (!finished) return;
+  asio::post(strand_, [self = shared_from_this(), f = std::move(*finished)]() mutable {
+    if (f.assets) self->send(std::move(f.assets));
+    self->send(std::move(f.frame));
+    self->send(std::move(f.stats));
   });
 }
 

@@ -32,12 +32,21 @@ class Session final : public StreamClient, public std::enable_shared_from_this<S
   // StreamClient: called on the scheduler's and encoder's threads.
   std::optional<RenderJob> takeJob(Clock::time_point now, Clock::time_point& wakeAt) override;
   bool rendered(RenderJob& job) override;
-  void encoded(RenderJob& job, std::span<const uint8_t> jpeg, double encodeMs) override;
+  void encoded(RenderJob& job, std::span<const uint8_t> encoded, double encodeMs) override;
   void failed(RenderJob& job, bool duringRender, proto::ErrorCode code,
               const std::string& what) override;
 
  private:
   struct Closing {};  // thrown by readMessage once the session is closing
+  /// One queued write: a message of its own, or bytes shared with other
+  /// sessions (a scene's assets, one or more whole messages).
+  struct Outgoing {
+    std::vector<uint8_t> owned;
+    SharedBytes shared;
+    std::span<const uint8_t> bytes() const {
+      return shared ? std::span<const uint8_t>(*shared) : std::span<const uint8_t>(owned);
+    }
+  };
 
   asio::awaitable<void> run();
   asio::awaitable<void> handshake();
@@ -59,6 +68,8 @@ class Session final : public StreamClient, public std::enable_shared_from_this<S
   // session_write.cpp: the write side and the close sequence (all on the
   // strand).
   void send(std::vector<uint8_t> message);
+  void send(SharedBytes messages);
+  void queue(Outgoing out);
   void writeNext();
   void armWriteDeadline();
   /// The client is not reading: nothing more can reach it, close at once.
@@ -80,15 +91,16 @@ class Session final : public StreamClient, public std::enable_shared_from_this<S
   std::string deadlineText_;
   std::array<uint8_t, proto::kHeaderSize> header_{};
   std::vector<uint8_t> payload_;  // at most the largest client message cap
-  std::deque<std::vector<uint8_t>> writes_;
+  std::deque<Outgoing> writes_;
   bool full_;
   bool welcomed_ = false;
   bool writing_ = false;
   bool closing_ = false;
   bool peerDone_ = false;
   bool closed_ = false;
-  std::string peer_;         // address:port, for the log
-  std::string peerAddress_;  // for the failed-token limit
+  std::string peer_;                 // address:port, for the log
+  std::string peerAddress_;          // for the failed-token limit
+  uint32_t clientCapabilities_ = 0;  // from Hello: the stream modes the client can show
 };
 
 }  // namespace paprsek::net

@@ -60,9 +60,9 @@ void Session::onSettings(const proto::SetSettings& m) {
     else
       proto::applySetting(s, e);
   }
-  if (s.streamMode == proto::StreamMode::Grid)
-    reject(ErrorCode::Unsupported, MessageType::SetSettings,
-           "stream_mode grid is not offered by this server yet (coming with grid mode)");
+  if (s.streamMode == proto::StreamMode::Grid && !(clientCapabilities_ & proto::kCapGrid))
+    reject(ErrorCode::InvalidValue, MessageType::SetSettings,
+           "stream_mode grid: the client's Hello did not offer the grid capability");
   const Scene& scene = *context_.catalog.at(stream_.sceneIndex()).scene;
   if (auto error = toRenderSettings(s, scene).validate())
     reject(ErrorCode::InvalidValue, MessageType::SetSettings, *error);

@@ -18,12 +18,16 @@ constexpr auto kCloseDeadline = std::chrono::milliseconds(3000);
 
 }  // namespace
 
-void Session::send(std::vector<uint8_t> message) {
+void Session::send(std::vector<uint8_t> message) { queue({std::move(message), nullptr}); }
+
+void Session::send(SharedBytes messages) { queue({{}, std::move(messages)}); }
+
+void Session::queue(Outgoing out) {
   if (closing_ || closed_) return;
   if (writes_.size() >= context_.limits.maxQueuedMessages)
     return dropSlowConsumer("write queue full (" +
                             std::to_string(context_.limits.maxQueuedMessages) + " messages)");
-  writes_.push_back(std::move(message));
+  writes_.push_back(std::move(out));
   if (!writing_) writeNext();
 }
 
@@ -36,7 +40,8 @@ void Session::writeNext() {
   }
   writing_ = true;
   armWriteDeadline();
-  asio::async_write(socket_, asio::buffer(writes_.front()),
+  asio::async_write(socket_,
+                    asio::buffer(writes_.front().bytes().data(), writes_.front().bytes().size()),
                     [self = shared_from_this()](boost::system::error_code ec, size_t) {
                       if (ec) {
                         self->writes_.clear();

@@ -55,6 +55,7 @@ void StreamState::setSettings(uint32_t sequence, const proto::SessionSettings& s
 
 void StreamState::selectScene(size_t index, Clock::time_point now) {
   std::lock_guard lock(mutex_);
+  if (index != scene_) assetsSent_.reset();  // a scene switch sends them again
   scene_ = index;
   changed(now, true);
 }
@@ -121,6 +122,7 @@ RenderJob StreamState::makeJob(FrameKind kind, int buffer, Clock::time_point now
               0,
               0};
   job.jpegQuality = refinedJpegQuality(settings_.jpegQuality, kind);
+  job.grid = kind == FrameKind::Draft && settings_.streamMode == proto::StreamMode::Grid;
   job.changeVersion = changeVersion_;
   job.configVersion = configVersion_;
   job.renderer = renderer_.get();
@@ -155,18 +157,29 @@ bool StreamState::rendered(RenderJob& job) {
   return true;
 }
 
-std::optional<std::array<std::vector<uint8_t>, 2>> StreamState::finishFrame(
-    RenderJob& job, std::span<const uint8_t> jpeg, double encodeMs) {
+std::optional<FinishedFrame> StreamState::finishFrame(RenderJob& job,
+                                                      std::span<const uint8_t> encoded,
+                                                      double encodeMs) {
   job.info.encodeMs = float(encodeMs);
-  std::vector<uint8_t> stats;
-  {
-    std::lock_guard lock(mutex_);
-    busy_[size_t(job.bufferIndex)] = false;
-    if (closed_) return std::nullopt;
-    unacked_.push_back(job.info.number);
-    stats = statsMessage(job, encodeMs);
+  FinishedFrame out;
+  // Looked up before anything changes: the first use builds them and may throw.
+  SharedBytes assets;
+  if (job.grid) {
+    const CatalogScene& entry = catalog_.at(job.info.sceneIndex);
+    assets = entry.assets->get(*entry.scene, job.info.sceneIndex);
   }
-  return std::array{proto::encodeFrame(job.info, jpeg), std::move(stats)};
+  out.frame =
+      job.grid ? proto::encodeGridFrame(job.info, encoded) : proto::encodeFrame(job.info, encoded);
+  std::lock_guard lock(mutex_);
+  busy_[size_t(job.bufferIndex)] = false;
+  if (closed_) return std::nullopt;
+  if (assets && assetsSent_ != job.info.sceneIndex) {
+    assetsSent_ = job.info.sceneIndex;
+    if (!assets->empty()) out.assets = std::move(assets);
+  }
+  unacked_.push_back(job.info.number);
+  out.stats = statsMessage(job, out.frame.size(), out.assets ? out.assets->size() : 0);
+  return out;
 }
 
 void StreamState::abandon(const RenderJob& job, bool duringRender) {
@@ -177,26 +190,50 @@ void StreamState::abandon(const RenderJob& job, bool duringRender) {
   ++dropped_;
 }
 
-std::vector<uint8_t> StreamState::statsMessage(const RenderJob& job, double encodeMs) const {
-  using proto::StatKey;
+namespace {
+
+using proto::StatKey;
+
+proto::StatEntry statEntry(StatKey key, proto::Value v) { return {uint16_t(key), v}; }
+proto::Value count(uint64_t v) { return proto::Value(int64_t(v)); }
+
+void addGridStats(std::vector<proto::StatEntry>& out, const SubsampleSettings& grid,
+                  const SubsampleStats& s) {
+  size_t cells = 0;
+  for (size_t n : s.cellsByFill) cells += n;
+  out.push_back(statEntry(StatKey::GridWidth, int64_t(grid.gridWidth)));
+  out.push_back(statEntry(StatKey::GridHeight, int64_t(grid.gridHeight)));
+  out.push_back(statEntry(StatKey::GridDepth, int64_t(grid.depth)));
+  out.push_back(statEntry(StatKey::GridSamples, count(s.samples)));
+  out.push_back(statEntry(StatKey::GridCells, count(cells)));
+  out.push_back(statEntry(StatKey::GridTracedPixels, count(s.pixelsTraced)));
+}
+
+}  // namespace
+
+std::vector<uint8_t> StreamState::statsMessage(const RenderJob& job, size_t frameBytes,
+                                               size_t assetBytes) const {
   const FrameStats& s = job.stats;
   const RenderSettings& rs = job.request.settings;
-  auto entry = [](StatKey key, proto::Value v) { return proto::StatEntry{uint16_t(key), v}; };
-  auto count = [](uint64_t v) { return proto::Value(int64_t(v)); };
   proto::Stats m{
       job.info.number,
-      {entry(StatKey::PrimaryRays, count(s.counters.primaryRays)),
-       entry(StatKey::ShadowRays, count(s.counters.shadowRays)),
-       entry(StatKey::ReflectionRays, count(s.counters.reflectionRays)),
-       entry(StatKey::RefractionRays, count(s.counters.refractionRays)),
-       entry(StatKey::IntersectionTests, count(s.counters.intersectionTests)),
-       entry(StatKey::PrecomputeMs, s.precomputeMs), entry(StatKey::TraceMs, s.traceMs),
-       entry(StatKey::RenderMs, s.totalMs), entry(StatKey::EncodeMs, encodeMs),
-       entry(StatKey::SamplesPerAxis, int64_t(rs.samplesPerAxis)),
-       entry(StatKey::MaxDepth, int64_t(rs.maxDepth)), entry(StatKey::Shadows, rs.shadows),
-       entry(StatKey::JpegQuality, int64_t(job.jpegQuality)),
-       entry(StatKey::FramesDropped, count(dropped_)),
-       entry(StatKey::Clients, int64_t(clients_.load()))}};
+      {statEntry(StatKey::PrimaryRays, count(s.counters.primaryRays)),
+       statEntry(StatKey::ShadowRays, count(s.counters.shadowRays)),
+       statEntry(StatKey::ReflectionRays, count(s.counters.reflectionRays)),
+       statEntry(StatKey::RefractionRays, count(s.counters.refractionRays)),
+       statEntry(StatKey::IntersectionTests, count(s.counters.intersectionTests)),
+       statEntry(StatKey::PrecomputeMs, s.precomputeMs), statEntry(StatKey::TraceMs, s.traceMs),
+       statEntry(StatKey::RenderMs, s.totalMs),
+       statEntry(StatKey::EncodeMs, double(job.info.encodeMs)),
+       statEntry(StatKey::SamplesPerAxis, int64_t(rs.samplesPerAxis)),
+       statEntry(StatKey::MaxDepth, int64_t(rs.maxDepth)), statEntry(StatKey::Shadows, rs.shadows),
+       statEntry(StatKey::JpegQuality, int64_t(job.jpegQuality)),
+       statEntry(StatKey::FramesDropped, count(dropped_)),
+       statEntry(StatKey::Clients, int64_t(clients_.load())),
+       statEntry(StatKey::FrameBytes, count(frameBytes)),
+       statEntry(StatKey::AssetBytes, count(assetBytes)),
+       statEntry(StatKey::StreamMode, int64_t(job.grid ? 1 : 0))}};
+  if (s.subsample) addGridStats(m.entries, rs.subsample, *s.subsample);
   return proto::encode(m);
 }
 

@@ -20,6 +20,13 @@
 
 namespace paprsek::net {
 
+/// What one encoded frame puts on the wire, in order.
+struct FinishedFrame {
+  SharedBytes assets;          // the scene's textures, before its first grid frame; else null
+  std::vector<uint8_t> frame;  // Frame or GridFrame
+  std::vector<uint8_t> stats;
+};
+
 class StreamState {
  public:
   StreamState(const SceneCatalog& catalog, const std::atomic<int>& clients, size_t scene,
@@ -40,11 +47,11 @@ class StreamState {
   // ---- the scheduler's and encoder's side
   std::optional<RenderJob> takeJob(Clock::time_point now, Clock::time_point& wakeAt);
   bool rendered(RenderJob& job);
-  /// The Frame and Stats messages for an encoded job (nothing once
-  /// closed); frees the job's buffer.
-  std::optional<std::array<std::vector<uint8_t>, 2>> finishFrame(RenderJob& job,
-                                                                 std::span<const uint8_t> jpeg,
-                                                                 double encodeMs);
+  /// The messages for an encoded job (nothing once closed): the Frame (or
+  /// GridFrame, with the scene's assets first when this session has not
+  /// had them since it chose the scene) and Stats. Frees the job's buffer.
+  std::optional<FinishedFrame> finishFrame(RenderJob& job, std::span<const uint8_t> encoded,
+                                           double encodeMs);
   /// Rendering (duringRender) or encoding failed: the job's buffer and
   /// credit come back.
   void abandon(const RenderJob& job, bool duringRender);
@@ -54,7 +61,8 @@ class StreamState {
   bool animating() const;
   std::optional<proto::FrameKind> dueKind(Clock::time_point now, Clock::time_point& wakeAt) const;
   RenderJob makeJob(proto::FrameKind kind, int buffer, Clock::time_point now);
-  std::vector<uint8_t> statsMessage(const RenderJob& job, double encodeMs) const;
+  std::vector<uint8_t> statsMessage(const RenderJob& job, size_t frameBytes,
+                                    size_t assetBytes) const;
 
   mutable std::mutex mutex_;
   const SceneCatalog& catalog_;
@@ -85,6 +93,8 @@ class StreamState {
   std::vector<uint32_t> unacked_;
   uint32_t nextFrame_ = 1;
   uint64_t dropped_ = 0;
+  // The scene whose assets this session has sent since it chose the scene.
+  std::optional<size_t> assetsSent_;
   bool closed_ = false;
 
   // Borrowed by one job at a time (buffers: one per credit).

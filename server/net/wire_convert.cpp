@@ -52,6 +52,8 @@ RenderSettings toRenderSettings(const proto::SessionSettings& s, const Scene& sc
   r.shadowCache = s.shadowCache;
   r.shadowVolumes = s.shadowVolumes;
   r.subsample = toSubsample(s);
+  // Grid mode streams the adaptive grid: its drafts are always subsampled.
+  if (s.streamMode == proto::StreamMode::Grid) r.subsample.enabled = true;
   return r;
 }
 

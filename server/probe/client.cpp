@@ -1,6 +1,8 @@
 #include "probe/client.h"
 
 #include "auth/hmac.h"
+#include "probe/grid_image.h"
+#include "probe/jpeg_decode.h"
 
 namespace paprsek::probe {
 namespace {
@@ -27,6 +29,11 @@ std::optional<proto::Value> ReceivedFrame::stat(proto::StatKey key) const {
   return std::nullopt;
 }
 
+Image8 ReceivedFrame::picture() const {
+  if (!grid) return decodeFrameJpeg(jpeg, info.width, info.height);
+  return reconstructGridFrame(gridBytes, info, textures.get());
+}
+
 ProbeClient::ProbeClient(const ClientOptions& options, uint16_t version)
     : connection_(options.host, options.port, options.timeout, options.receiveBuffer),
       autoAck_(options.autoAck) {
@@ -34,7 +41,7 @@ ProbeClient::ProbeClient(const ClientOptions& options, uint16_t version)
 }
 
 proto::ServerMessage ProbeClient::expectMessage(Millis timeout, const char* waitingFor) {
-  auto m = connection_.receive(timeout);
+  auto m = receive(timeout);
   if (!m)
     throw ConnectionError(std::string("no ") + waitingFor + " within " +
                           std::to_string(timeout.count()) + " ms");
@@ -43,7 +50,7 @@ proto::ServerMessage ProbeClient::expectMessage(Millis timeout, const char* wait
 
 void ProbeClient::handshake(const ClientOptions& options, uint16_t version) {
   auto deadline = Clock::now() + options.timeout;
-  send(proto::encode(proto::Hello{version, proto::kCapJpeg, options.name}));
+  send(proto::encode(proto::Hello{version, proto::kCapJpeg | proto::kCapGrid, options.name}));
   proto::ServerMessage reply = expectMessage(left(deadline), "Welcome");
   if (auto* challenge = std::get_if<proto::AuthChallenge>(&reply)) {
     if (!options.token) throw TokenRequired();
@@ -88,34 +95,62 @@ void ProbeClient::send(const std::vector<uint8_t>& message) {
   lastSent_ = Clock::now();
 }
 
-std::optional<ReceivedFrame> ProbeClient::nextFrame(Millis timeout) {
+std::optional<proto::ServerMessage> ProbeClient::receive(Millis timeout) {
   auto deadline = Clock::now() + timeout;
   for (;;) {
     auto m = connection_.receive(left(deadline));
+    if (!m) return m;
+    if (auto* asset = std::get_if<proto::SceneAsset>(&*m))
+      assets_.onAsset(*asset);
+    else if (auto* chunk = std::get_if<proto::SceneAssetChunk>(&*m))
+      assets_.onChunk(*chunk);
+    else {
+      assets_.onOtherMessage(proto::messageTypeName(proto::typeOf(*m)));
+      return m;
+    }
+  }
+}
+
+ReceivedFrame ProbeClient::received(proto::FrameInfo info, uint64_t wireBytes) {
+  ReceivedFrame r;
+  r.receivedUs = nowUs();
+  r.info = info;
+  r.wireBytes = wireBytes;
+  if (lastTimedCamera_ != r.info.cameraSequence) {
+    lastTimedCamera_ = r.info.cameraSequence;
+    r.latencyMs = double(r.receivedUs - r.info.clientTimeUs) / 1000.0;
+  }
+  return r;
+}
+
+std::optional<ReceivedFrame> ProbeClient::nextFrame(Millis timeout) {
+  auto deadline = Clock::now() + timeout;
+  for (;;) {
+    auto m = receive(left(deadline));
     if (!m) return std::nullopt;
-    auto* frame = std::get_if<proto::Frame>(&*m);
-    if (!frame) {
-      if (auto* e = std::get_if<proto::Error>(&*m)) throw ServerError(*e);
+    std::optional<ReceivedFrame> r;
+    if (auto* frame = std::get_if<proto::Frame>(&*m)) {
+      r = received(frame->info, proto::kHeaderSize + proto::kFrameInfoSize + frame->jpeg.size());
+      r->jpeg = std::move(frame->jpeg);
+    } else if (auto* g = std::get_if<proto::GridFrame>(&*m)) {
+      r = received(g->info, proto::kHeaderSize + proto::kFrameInfoSize + g->grid.size());
+      r->grid = true;
+      r->gridBytes = std::move(g->grid);
+      r->textures = assets_.textures(g->info.sceneIndex);
+    } else if (auto* e = std::get_if<proto::Error>(&*m)) {
+      throw ServerError(*e);
+    } else {
       continue;  // a stray Stats or Pong
     }
-    ReceivedFrame r;
-    r.receivedUs = nowUs();
-    r.info = frame->info;
-    r.wireBytes = proto::kHeaderSize + proto::kFrameInfoSize + frame->jpeg.size();
-    r.jpeg = std::move(frame->jpeg);
-    if (lastTimedCamera_ != r.info.cameraSequence) {
-      lastTimedCamera_ = r.info.cameraSequence;
-      r.latencyMs = double(r.receivedUs - r.info.clientTimeUs) / 1000.0;
-    }
-    if (autoAck_) ack(r.info.number);
-    awaitStats(r, left(deadline) + Millis(1000));
+    if (autoAck_) ack(r->info.number);
+    awaitStats(*r, left(deadline) + Millis(1000));
     return r;
   }
 }
 
 void ProbeClient::awaitStats(ReceivedFrame& frame, Millis timeout) {
   // The server sends a frame's Stats right after it.
-  auto m = connection_.receive(timeout);
+  auto m = receive(timeout);
   if (!m) return;
   if (auto* stats = std::get_if<proto::Stats>(&*m);
       stats && stats->frameNumber == frame.info.number)
@@ -127,11 +162,13 @@ void ProbeClient::awaitStats(ReceivedFrame& frame, Millis timeout) {
 std::optional<proto::Pong> ProbeClient::nextPong(Millis timeout) {
   auto deadline = Clock::now() + timeout;
   for (;;) {
-    auto m = connection_.receive(left(deadline));
+    auto m = receive(left(deadline));
     if (!m) return std::nullopt;
     if (auto* pong = std::get_if<proto::Pong>(&*m)) return *pong;
     if (auto* e = std::get_if<proto::Error>(&*m)) throw ServerError(*e);
-    if (auto* f = std::get_if<proto::Frame>(&*m); f && autoAck_) ack(f->info.number);
+    if (!autoAck_) continue;
+    if (auto* f = std::get_if<proto::Frame>(&*m)) ack(f->info.number);
+    if (auto* g = std::get_if<proto::GridFrame>(&*m)) ack(g->info.number);
   }
 }
 

@@ -10,8 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "grid/texture_bitmap.h"
+#include "probe/asset_assembler.h"
 #include "probe/connection.h"
 #include "protocol/stats.h"
+#include "render/texture/image.h"
 
 namespace paprsek::probe {
 
@@ -30,9 +33,12 @@ class TokenRequired : public std::runtime_error {
 
 struct ReceivedFrame {
   proto::FrameInfo info;
-  std::vector<uint8_t> jpeg;
+  bool grid = false;                                     // a GridFrame; else a JPEG Frame
+  std::vector<uint8_t> jpeg;                             // a Frame's JPEG
+  std::vector<uint8_t> gridBytes;                        // a GridFrame's grid, encodeGrid form
+  std::shared_ptr<const grid::BitmapTextures> textures;  // the scene's, for a GridFrame
   std::optional<proto::Stats> stats;
-  uint64_t wireBytes = 0;   // Frame message, header included
+  uint64_t wireBytes = 0;   // Frame or GridFrame message, header included
   uint64_t receivedUs = 0;  // on the client's clock
   /// Camera message to frame received, for the first frame of each camera;
   /// nothing for later frames of the same camera (refinements, animation).
@@ -40,6 +46,9 @@ struct ReceivedFrame {
 
   /// A statistic by key, if the server sent it.
   std::optional<proto::Value> stat(proto::StatKey key) const;
+  /// The picture as a client shows it: the JPEG decoded, or the grid
+  /// reconstructed. Throws std::runtime_error naming what was wrong.
+  Image8 picture() const;
 };
 
 struct ClientOptions {
@@ -80,15 +89,21 @@ class ProbeClient {
 
   /// Microseconds on the probe's steady clock (the clientTimeUs it sends).
   uint64_t nowUs() const;
+  /// The scene assets received so far.
+  const AssetAssembler& assets() const { return assets_; }
 
  private:
   void handshake(const ClientOptions& options, uint16_t version);
   proto::ServerMessage expectMessage(Millis timeout, const char* waitingFor);
+  /// The next message other than a scene asset (those go to assets_).
+  std::optional<proto::ServerMessage> receive(Millis timeout);
+  ReceivedFrame received(proto::FrameInfo info, uint64_t wireBytes);
   void awaitStats(ReceivedFrame& frame, Millis timeout);
 
   void send(const std::vector<uint8_t>& message);
 
   Connection connection_;
+  AssetAssembler assets_;
   proto::Welcome welcome_;
   bool autoAck_;
   uint32_t cameraSequence_ = 0;

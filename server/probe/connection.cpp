@@ -1,15 +1,13 @@
 #include "probe/connection.h"
 
-#include <fcntl.h>
-#include <netdb.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+
+#include "net/tcp_connect.h"
 
 namespace paprsek::probe {
 namespace {
@@ -23,55 +21,14 @@ int remainingMs(Clock::time_point deadline) {
 
 std::string errnoText(const std::string& what) { return what + ": " + std::strerror(errno); }
 
-/// Connects one address without blocking past the deadline.
-int connectOne(const addrinfo* a, Clock::time_point deadline, int receiveBuffer) {
-  int fd = ::socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC, a->ai_protocol);
-  if (fd < 0) return -1;
-  // Before connect, so the advertised window follows it.
-  if (receiveBuffer > 0)
-    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receiveBuffer, sizeof receiveBuffer);
-  int flags = fcntl(fd, F_GETFL, 0);
-  fcntl(fd, F_SETFL, flags | O_NONBLOCK);
-  int rc = ::connect(fd, a->ai_addr, a->ai_addrlen);
-  if (rc != 0 && errno == EINPROGRESS) {
-    pollfd p{fd, POLLOUT, 0};
-    int error = 0;
-    socklen_t length = sizeof error;
-    if (::poll(&p, 1, remainingMs(deadline)) == 1 &&
-        getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length) == 0 && error == 0)
-      rc = 0;
-    else
-      errno = error ? error : ETIMEDOUT;
-  }
-  if (rc != 0) {
-    int saved = errno;
-    ::close(fd);
-    errno = saved;
-    return -1;
-  }
-  fcntl(fd, F_SETFL, flags);
-  int one = 1;  // camera and ack messages are small: no Nagle delay
-  setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-  return fd;
-}
-
 }  // namespace
 
 Connection::Connection(const std::string& host, uint16_t port, Millis timeout, int receiveBuffer) {
-  addrinfo hints{};
-  hints.ai_family = AF_UNSPEC;
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* found = nullptr;
-  std::string where = host + ":" + std::to_string(port);
-  if (int rc = getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found); rc != 0)
-    throw ConnectionError(where + ": " + gai_strerror(rc));
-  auto deadline = Clock::now() + timeout;
-  for (addrinfo* a = found; a && fd_ < 0; a = a->ai_next)
-    fd_ = connectOne(a, deadline, receiveBuffer);
-  int saved = errno;
-  freeaddrinfo(found);
-  errno = saved;
-  if (fd_ < 0) throw ConnectionError(errnoText("cannot connect to " + where));
+  try {
+    fd_ = net::connectTcp(host, port, timeout, {.receiveBuffer = receiveBuffer});
+  } catch (const net::ConnectFailed& e) {
+    throw ConnectionError(e.what());
+  }
 }
 
 Connection::~Connection() {

@@ -13,7 +13,4 @@ namespace paprsek::probe {
 /// Decodes to RGB; throws std::runtime_error naming what was wrong.
 Image8 decodeFrameJpeg(std::span<const uint8_t> jpeg, int width, int height);
 
-/// True when the first frame marker (SOFn) is baseline (SOF0).
-bool isBaselineJpeg(std::span<const uint8_t> jpeg);
-
 }  // namespace paprsek::probe

@@ -42,6 +42,7 @@ json frameJson(const FrameRecord& f) {
   return {{"index", f.index},
           {"number", f.info.number},
           {"kind", kindName(f.info.kind)},
+          {"mode", f.grid ? "grid" : "jpeg"},
           {"camera_sequence", f.info.cameraSequence},
           {"settings_sequence", f.info.settingsSequence},
           {"scene", f.info.sceneIndex},
@@ -66,17 +67,18 @@ double percentile(std::vector<double> values, double p) {
 }
 
 void Report::add(const ReceivedFrame& f) {
-  FrameRecord r{frames_.size(), f.info, f.wireBytes, f.receivedUs, f.latencyMs, {}};
+  FrameRecord r{frames_.size(), f.info, f.grid, f.wireBytes, f.receivedUs, f.latencyMs, {}};
   if (f.stats) r.stats = f.stats->entries;
   frames_.push_back(std::move(r));
 }
 
 json Report::summary() const {
-  std::vector<double> latency, bytes, render, encode;
+  std::vector<double> latency, bytes, render, encode, jpegBytes, gridBytes;
   json kinds = {{"draft", 0}, {"refined", 0}, {"anti_aliased", 0}};
   for (const FrameRecord& f : frames_) {
     if (f.latencyMs) latency.push_back(*f.latencyMs);
     bytes.push_back(double(f.wireBytes));
+    (f.grid ? gridBytes : jpegBytes).push_back(double(f.wireBytes));
     render.push_back(f.info.renderMs);
     encode.push_back(f.info.encodeMs);
     kinds[kindName(f.info.kind)] = kinds[kindName(f.info.kind)].get<int>() + 1;
@@ -92,6 +94,8 @@ json Report::summary() const {
           {"by_kind", kinds},
           {"latency_ms", spread(latency)},
           {"bytes_per_frame", spread(bytes)},
+          {"bytes_by_mode", {{"jpeg", spread(jpegBytes)}, {"grid", spread(gridBytes)}}},
+          {"asset_bytes", assetBytes_},
           {"render_ms", spread(render)},
           {"encode_ms", spread(encode)},
           {"reconnects", reconnects_}};
@@ -132,6 +136,9 @@ std::string Report::toText() const {
       << ", anti-aliased " << s["by_kind"]["anti_aliased"] << ")\n";
   line("latency", s["latency_ms"], " ms");
   line("bytes/frame", s["bytes_per_frame"], "");
+  line("bytes/frame jpeg", s["bytes_by_mode"]["jpeg"], "");
+  line("bytes/frame grid", s["bytes_by_mode"]["grid"], "");
+  if (assetBytes_ > 0) out << "scene assets: " << assetBytes_ << " bytes\n";
   line("render", s["render_ms"], " ms");
   line("encode", s["encode_ms"], " ms");
   if (reconnects_ > 0) out << "reconnects: " << reconnects_ << "\n";

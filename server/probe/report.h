@@ -1,7 +1,7 @@
 #pragma once
 // What the probe measured: fps, camera-to-frame latency percentiles, bytes
-// per frame, the server's render and encode times, per frame and summed
-// up, as text or JSON.
+// per frame (all, and by stream mode: JPEG frames and grid frames), the server's render and encode
+// times, per frame and summed up, as text or JSON.
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +16,7 @@ namespace paprsek::probe {
 struct FrameRecord {
   size_t index = 0;  // order of arrival
   proto::FrameInfo info;
+  bool grid = false;  // a GridFrame
   uint64_t wireBytes = 0;
   uint64_t receivedUs = 0;
   std::optional<double> latencyMs;
@@ -28,6 +29,8 @@ class Report {
   void setWelcome(const proto::Welcome& w) { welcome_ = w; }
   void setError(nlohmann::json error) { error_ = std::move(error); }
   void setElapsed(double seconds) { elapsed_ = seconds; }
+  /// Scene-asset bytes received (grid mode textures).
+  void setAssetBytes(uint64_t bytes) { assetBytes_ = bytes; }
   /// The connection was lost and made again.
   void addReconnect() { ++reconnects_; }
 
@@ -42,6 +45,7 @@ class Report {
   std::optional<proto::Welcome> welcome_;
   nlohmann::json error_;
   double elapsed_ = 0;
+  uint64_t assetBytes_ = 0;
   int reconnects_ = 0;
 };
 

@@ -6,7 +6,6 @@
 #include <memory>
 #include <thread>
 
-#include "probe/jpeg_decode.h"
 #include "render/texture/image_io.h"
 
 namespace paprsek::probe {
@@ -39,7 +38,7 @@ proto::WireCamera wireCamera(const Pose& p, const proto::WireCamera& base) {
 }
 
 void saveFrame(const ReceivedFrame& f, size_t index, const std::string& dir) {
-  Image8 image = decodeFrameJpeg(f.jpeg, f.info.width, f.info.height);
+  Image8 image = f.picture();
   std::filesystem::create_directories(dir);
   writePng(std::filesystem::path(dir) / ("frame-" + std::to_string(index) + ".png"), image);
 }
@@ -154,6 +153,7 @@ class Runner {
       }
     }
     report_.setElapsed(std::chrono::duration<double>(Clock::now() - start).count());
+    report_.setAssetBytes(client_->assets().bytesReceived());
   }
 
   void step(const ScriptRunner::State& state) {
@@ -218,6 +218,8 @@ Report runProbe(const RunOptions& options) {
   } catch (const ConnectionError& e) {
     report.setError(errorJson("connection", e.what()));
   } catch (const proto::ProtocolError& e) {
+    report.setError(errorJson("protocol", e.what()));
+  } catch (const AssetError& e) {
     report.setError(errorJson("protocol", e.what()));
   } catch (const std::exception& e) {
     report.setError(errorJson("probe", e.what()));

@@ -69,9 +69,7 @@ int64_t statInt(const ReceivedFrame& f, proto::StatKey key) {
   return int64_t(std::get<double>(*v));
 }
 
-Image8 decode(const ReceivedFrame& f) {
-  return probe::decodeFrameJpeg(f.jpeg, f.info.width, f.info.height);
-}
+Image8 decode(const ReceivedFrame& f) { return f.picture(); }
 
 double psnr(const Image8& a, const Image8& b) {
   if (a.width != b.width || a.height != b.height) return 0;

@@ -94,18 +94,5 @@ TEST_F(SettingsTest, EveryMessageIsAnsweredEvenWithoutAChange) {
   EXPECT_EQ(again->info.width, 160);
 }
 
-TEST_F(SettingsTest, GridModeIsNotOfferedYet) {
-  client.sendSettings({{SettingKey::StreamMode, int64_t(proto::StreamMode::Grid)}});
-  try {
-    frameWhere(
-        client, [](const ReceivedFrame&) { return false; }, Millis(3000));
-  } catch (const probe::ServerError& e) {
-    EXPECT_EQ(e.error.code, proto::ErrorCode::Unsupported);
-    EXPECT_NE(e.error.text.find("SetSettings: stream_mode grid"), std::string::npos);
-    return;
-  }
-  FAIL() << "grid mode accepted";
-}
-
 }  // namespace
 }  // namespace paprsek::test

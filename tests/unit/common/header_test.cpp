@@ -56,13 +56,15 @@ TEST(Header, UnknownType) {
   EXPECT_EQ(text, "type 0x4242: unknown message type");
 }
 
-TEST(Header, ReservedGridTypesAreRefused) {
+TEST(Header, GridTypesAreAcceptedFromTheServerOnly) {
   for (auto type :
        {MessageType::GridFrame, MessageType::SceneAsset, MessageType::SceneAssetChunk}) {
+    auto bytes = rawHeader(kMagic, uint16_t(type), 0, 14);
+    EXPECT_EQ(checkHeader(parseHeader(headerOf(bytes)), Direction::ServerToClient).type, type);
     std::string text;
-    EXPECT_EQ(checkFails(rawHeader(kMagic, uint16_t(type), 0, 0), Direction::ServerToClient, text),
-              ErrorCode::UnknownType);
-    EXPECT_NE(text.find("reserved for grid mode"), std::string::npos) << text;
+    EXPECT_EQ(checkFails(bytes, Direction::ClientToServer, text), ErrorCode::UnknownType);
+    EXPECT_NE(text.find("a server-to-client message sent by the client"), std::string::npos)
+        << text;
   }
 }
 

@@ -1,0 +1,104 @@
+// Scene assets in-process: the server's messages for a scene's textures
+// (net/scene_assets.h) put back together by the probe's assembler, and
+// the assembler's refusals of assets out of order or of the wrong size.
+
+#include <gtest/gtest.h>
+
+#include "net/scene_assets.h"
+#include "probe/asset_assembler.h"
+#include "protocol/codec.h"
+
+namespace paprsek::test {
+namespace {
+
+using probe::AssetAssembler;
+using probe::AssetError;
+
+grid::TextureBitmap bitmap(int w, int h, uint8_t seed) {
+  grid::TextureBitmap b;
+  b.width = w, b.height = h;
+  b.rgb.resize(size_t(w) * size_t(h) * 3);
+  uint32_t x = seed + 1u;
+  for (uint8_t& v : b.rgb) v = uint8_t((x = x * 1664525u + 1013904223u) >> 24);  // incompressible
+  return b;
+}
+
+/// Splits a buffer of back-to-back messages and feeds them to `a`.
+void feed(AssetAssembler& a, const std::vector<uint8_t>& bytes) {
+  std::span<const uint8_t> rest(bytes);
+  while (!rest.empty()) {
+    auto h = proto::parseHeader(rest.first<proto::kHeaderSize>());
+    const auto& info = proto::checkHeader(h, proto::Direction::ServerToClient);
+    auto m = proto::decodeServerMessage(info.type, rest.subspan(proto::kHeaderSize, h.length));
+    if (auto* asset = std::get_if<proto::SceneAsset>(&m)) a.onAsset(*asset);
+    if (auto* chunk = std::get_if<proto::SceneAssetChunk>(&m)) a.onChunk(*chunk);
+    rest = rest.subspan(proto::kHeaderSize + h.length);
+  }
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const AssetError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SceneAssets, RoundTripThroughTheAssembler) {
+  // The second is over 1 MiB compressed: it travels in two chunks.
+  std::vector<grid::TextureBitmap> bitmaps{bitmap(4, 2, 1), bitmap(700, 600, 2)};
+  auto bytes = net::sceneAssetMessages(bitmaps, 3);
+  AssetAssembler a;
+  feed(a, bytes);
+  ASSERT_TRUE(a.textures(3));
+  EXPECT_EQ(a.textures(3)->bitmaps(), bitmaps);
+  EXPECT_EQ(a.deliveries(3), 1);
+  EXPECT_FALSE(a.textures(0));
+  feed(a, bytes);
+  EXPECT_EQ(a.deliveries(3), 2);
+}
+
+TEST(SceneAssets, NoTexturesNoMessages) { EXPECT_TRUE(net::sceneAssetMessages({}, 0).empty()); }
+
+TEST(SceneAssets, AssemblerRefusesBadSequences) {
+  AssetAssembler a;
+  EXPECT_EQ(errorOf([&] {
+              a.onChunk({0, 0, 0, {1}});
+            }),
+            "SceneAssetChunk: scene 0 texture 0 without a SceneAsset before it");
+  EXPECT_EQ(errorOf([&] {
+              a.onAsset({0, 1, 2, 10, 1});
+            }),
+            "SceneAsset: scene 0 texture 1 of 2 out of order (expected texture 0 of 0)");
+  a.onAsset({0, 0, 2, 10, 2});
+  EXPECT_EQ(errorOf([&] {
+              a.onChunk({0, 0, 4, {1, 2}});
+            }),
+            "SceneAssetChunk: scene 0 texture 0: offset 4, expected 0");
+  EXPECT_EQ(errorOf([&] {
+              a.onChunk({1, 0, 0, {1, 2}});
+            }),
+            "SceneAssetChunk: scene 1 texture 0 while scene 0 texture 0 is unfinished");
+  EXPECT_EQ(errorOf([&] {
+              a.onChunk({0, 0, 0, std::vector<uint8_t>(11)});
+            }),
+            "SceneAssetChunk: scene 0 texture 0: more than the announced 10 bytes in 2 chunks");
+  EXPECT_EQ(errorOf([&] { a.onOtherMessage("GridFrame"); }),
+            "GridFrame before scene 0 texture 0 was complete (0 of 2 chunks)");
+  EXPECT_EQ(errorOf([&] {
+              a.onChunk({0, 0, 0, std::vector<uint8_t>(10)});
+            }),
+            "SceneAssetChunk: scene 0 texture 0: complete after 1 chunks, 2 announced");
+}
+
+TEST(SceneAssets, AssemblerRefusesBytesThatAreNoTexture) {
+  AssetAssembler a;
+  a.onAsset({0, 0, 1, 4, 1});
+  std::string e = errorOf([&] { a.onChunk({0, 0, 0, {1, 2, 3, 4}}); });
+  EXPECT_EQ(e.rfind("SceneAssetChunk: scene 0 texture 0: ", 0), 0u) << e;
+  EXPECT_FALSE(a.textures(0));
+}
+
+}  // namespace
+}  // namespace paprsek::test
