@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:?usage: .ci/fuzz.sh SECONDS}
 dir=${PAPRSEK_FUZZ_BUILD:-build-fuzz}
-targets=(message_decoder scene_loader jpeg_frame grid_codec client_jpeg)
+targets=(message_decoder scene_loader jpeg_frame grid_codec client_jpeg client_grid)
 
 bash .ci/setup.sh
 if [[ -f "$dir/CMakeCache.txt" ]]; then

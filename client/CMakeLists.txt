@@ -2,9 +2,10 @@
 # (common/) and its own code only, never the server's.
 include(ClientDependencies)
 
-# Network thread, guarded JPEG decoding, input: no window or GL needed, so
+# Network thread, guarded JPEG and grid decoding, input: no window or GL needed, so
 # the unit tests link it alone.
 add_library(paprsek_client_core STATIC
+  decode/grid_decoder.cpp
   decode/jpeg_decoder.cpp
   input/camera_controller.cpp
   input/input_script.cpp
@@ -13,26 +14,35 @@ add_library(paprsek_client_core STATIC
   net/outgoing_state.cpp
   net/recording.cpp
   net/server_link.cpp
-  net/tcp_socket.cpp)
+  net/tcp_socket.cpp
+  view/grid_draw_list.cpp)
 target_include_directories(paprsek_client_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paprsek_client_core
-  PUBLIC paprsek_common glm::glm Threads::Threads
-  PRIVATE libjpeg-turbo::turbojpeg PkgConfig::GLFW3)
+  PUBLIC paprsek_common paprsek_grid glm::glm Threads::Threads
+  PRIVATE paprsek_tcp libjpeg-turbo::turbojpeg PkgConfig::GLFW3)
 
-# Drawing: the frame views, the HUD and panels (OpenGL 3.3 core through
-# libepoxy, Dear ImGui).
+# Drawing: the window, the frame views (JPEG, and the grid reconstructed on
+# the GPU), the HUD and panels (OpenGL 3.3 core through libepoxy, Dear
+# ImGui). The tests draw with it in a window of their own.
 add_library(paprsek_client_view STATIC
+  app/window.cpp
   view/frame_view.cpp
   view/gl_program.cpp
+  view/grid_cell_pass.cpp
+  view/grid_frame_view.cpp
+  view/grid_outline_pass.cpp
+  view/grid_shaders.cpp
+  view/grid_textures.cpp
   view/hud.cpp
   view/jpeg_frame_view.cpp
+  view/offscreen_target.cpp
   view/overlays.cpp
   view/screenshot.cpp
   view/settings_panel.cpp
   view/texture_stream.cpp)
 target_link_libraries(paprsek_client_view
   PUBLIC paprsek_client_core PkgConfig::EPOXY PkgConfig::IMGUI
-  PRIVATE PNG::PNG)
+  PRIVATE PkgConfig::GLFW3 OpenGL::OpenGL PNG::PNG)
 
 # The window's logic that needs no window: settings model, metrics, the
 # script runner (unit-tested alone).
@@ -49,7 +59,6 @@ add_executable(paprsek-client
   app/options.cpp
   app/replay.cpp
   app/stop_signal.cpp
-  app/window.cpp
   main.cpp)
 target_link_libraries(paprsek-client PRIVATE paprsek_client_logic paprsek_client_view
   PkgConfig::GLFW3 OpenGL::OpenGL CLI11::CLI11)

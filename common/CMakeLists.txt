@@ -2,6 +2,7 @@
 # types and caps, bounds-checked codec, settings and camera wire forms, and
 # the token authentication helper. Free of Asio and of the renderer.
 add_library(paprsek_common STATIC
+  protocol/asset_assembler.cpp
   auth/hmac.cpp
   protocol/camera.cpp
   protocol/client_codec.cpp

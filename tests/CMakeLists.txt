@@ -14,6 +14,7 @@ gtest_discover_tests(paprsek_server_tests DISCOVERY_TIMEOUT 60)
 
 # --- protocol and integration tests (begin)
 add_executable(paprsek_common_tests
+  unit/common/asset_assembler_test.cpp
   unit/common/grid_messages_test.cpp
   unit/common/header_test.cpp
   unit/common/hmac_test.cpp
@@ -63,8 +64,8 @@ if(PAPRSEK_CLIENT)
   file(GLOB CLIENT_TEST_SOURCES CONFIGURE_DEPENDS client/*.cpp)
   add_executable(paprsek_client_tests ${CLIENT_TEST_SOURCES} integration/process.cpp)
   target_include_directories(paprsek_client_tests PRIVATE integration)
-  target_link_libraries(paprsek_client_tests PRIVATE paprsek_client_logic paprsek_texture
-    libjpeg-turbo::turbojpeg GTest::gtest_main)
+  target_link_libraries(paprsek_client_tests PRIVATE paprsek_client_logic paprsek_client_view
+    paprsek_texture libjpeg-turbo::turbojpeg GTest::gtest_main)
   target_compile_definitions(paprsek_client_tests PRIVATE
     PAPRSEK_CLIENT_BIN="$<TARGET_FILE:paprsek-client>"
     PAPRSEK_SERVER_BIN="$<TARGET_FILE:paprsek-server>"
@@ -94,6 +95,7 @@ if(PAPRSEK_FUZZ)
   paprsek_fuzz_target(grid_codec paprsek_grid)
   if(PAPRSEK_CLIENT)
     paprsek_fuzz_target(client_jpeg paprsek_client_core)
+    paprsek_fuzz_target(client_grid paprsek_client_core)
   endif()
 endif()
 # --- fuzz targets (end)

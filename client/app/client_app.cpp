@@ -9,6 +9,7 @@
 #include "app/stop_signal.h"
 #include "net/clock.h"
 #include "protocol/stats.h"
+#include "view/grid_frame_view.h"
 #include "view/jpeg_frame_view.h"
 #include "view/screenshot.h"
 
@@ -55,6 +56,9 @@ ClientApp::ClientApp(const ClientOptions& options)
       server_(options.host + ":" + std::to_string(options.port)) {
   window_.setHandler(this);
   views_[proto::StreamMode::Jpeg] = std::make_unique<JpegFrameView>();
+  auto grid = std::make_unique<GridFrameView>();
+  gridView_ = grid.get();
+  views_[proto::StreamMode::Grid] = std::move(grid);
   if (options.record) recorder_.emplace(*options.record);
   if (options.script) script_.emplace(loadInputScript(*options.script));
   showHud_ = options.hud;
@@ -96,6 +100,8 @@ void ClientApp::handleEvents() {
       notice(grid ? "grid mode is not available from this server yet: " + r->error.text
                   : "the server refused a setting: " + r->error.text,
              true);
+    } else if (auto* t = std::get_if<event::TextureArrived>(&e)) {
+      onTexture(*t);
     } else if (auto* pr = std::get_if<event::Problem>(&e)) {
       notice(pr->text, true);
     }
@@ -112,13 +118,8 @@ void ClientApp::onWelcome(const event::Connected& c) {
   scene_ = c.welcome.currentScene;
   if (scene_ < c.welcome.scenes.size()) camera_.reset(c.welcome.scenes[scene_].camera);
   cameraChanged();
-  if (options_.mode == "grid") {
-    bool serverHasGrid = c.welcome.capabilities & proto::kCapGrid;
-    if (serverHasGrid && !views_.count(proto::StreamMode::Grid))
-      notice("grid mode is not available in this client yet", false);
-    else
-      apply(settings_.setMode(proto::StreamMode::Grid, serverHasGrid));
-  }
+  if (options_.mode == "grid")
+    apply(settings_.setMode(proto::StreamMode::Grid, c.welcome.capabilities & proto::kCapGrid));
 }
 
 void ClientApp::onStatus(const LinkStatus& s) {
@@ -139,6 +140,23 @@ void ClientApp::onFrame(ReceivedFrame frame) {
   pending_ = std::move(frame);
 }
 
+void ClientApp::onTexture(const event::TextureArrived& t) {
+  if (recorder_) recorder_->write(t);
+  gridView_->keepTextures(t.sceneIndex, t.textureCount);
+  gridView_->setTexture(t.sceneIndex, t.textureId, *t.bitmap);
+  printEvent("texture scene=" + std::to_string(t.sceneIndex) +
+             " id=" + std::to_string(t.textureId) + " size=" + std::to_string(t.bitmap->width) +
+             "x" + std::to_string(t.bitmap->height));
+}
+
+void ClientApp::showGridFacts(const ReceivedFrame& frame) {
+  // A grid frame says its grid itself; a JPEG frame's comes with its stats.
+  if (!frame.grid) return;
+  hud_.gridWidth = frame.grid->baseWidth;
+  hud_.gridHeight = frame.grid->baseHeight;
+  hud_.gridDepth = frame.grid->depth;
+}
+
 void ClientApp::onStats(const proto::Stats& stats) {
   // Stats follow their frame, which is about to be shown.
   std::optional<int64_t> rays;
@@ -146,9 +164,14 @@ void ClientApp::onStats(const proto::Stats& stats) {
     if (auto n = statInt(stats, kind)) rays = rays.value_or(0) + *n;
   hud_.rays = rays;
   hud_.intersectionTests = statInt(stats, "intersection_tests");
-  hud_.gridWidth = statInt(stats, "grid_width");
-  hud_.gridHeight = statInt(stats, "grid_height");
-  hud_.gridDepth = statInt(stats, "grid_depth");
+  // A grid frame's own grid stands unless its stats say otherwise.
+  const bool gridShown = shown_ && shown_->mode == proto::StreamMode::Grid;
+  auto gridStat = [&](std::optional<int64_t>& field, const char* name) {
+    if (auto v = statInt(stats, name); v || !gridShown) field = v;
+  };
+  gridStat(hud_.gridWidth, "grid_width");
+  gridStat(hud_.gridHeight, "grid_height");
+  gridStat(hud_.gridDepth, "grid_depth");
   std::string line = "stats frame=" + std::to_string(stats.frameNumber);
   for (const proto::StatEntry& e : stats.entries)
     line += " " + proto::statName(e.key) + "=" + proto::valueText(e.value);
@@ -180,16 +203,18 @@ void ClientApp::showNewest() {
   hud_.frameWidth = i.width, hud_.frameHeight = i.height;
   hud_.renderMs = i.renderMs, hud_.encodeMs = i.encodeMs;
   hud_.mode = frame.mode == proto::StreamMode::Grid ? "grid" : "jpeg";
+  showGridFacts(frame);
   hud_.scene =
       welcome_ && i.sceneIndex < welcome_->scenes.size() ? welcome_->scenes[i.sceneIndex].name : "";
-  printEvent("frame number=" + std::to_string(i.number) + " scene=" + std::to_string(i.sceneIndex) +
-             " kind=" + kindName(i.kind) + " size=" + std::to_string(i.width) + "x" +
-             std::to_string(i.height) + " camera=" + std::to_string(i.cameraSequence) +
-             " settings=" + std::to_string(i.settingsSequence) + " bytes=" +
-             std::to_string(frame.wireBytes) + " decode_ms=" + std::to_string(cost.decodeMs) +
-             " upload_ms=" + std::to_string(cost.uploadMs) +
+  printEvent("frame number=" + std::to_string(i.number) + " mode=" + hud_.mode +
+             " scene=" + std::to_string(i.sceneIndex) + " kind=" + kindName(i.kind) +
+             " size=" + std::to_string(i.width) + "x" + std::to_string(i.height) + " camera=" +
+             std::to_string(i.cameraSequence) + " settings=" + std::to_string(i.settingsSequence) +
+             " bytes=" + std::to_string(frame.wireBytes) + " decode_ms=" +
+             std::to_string(cost.decodeMs) + " upload_ms=" + std::to_string(cost.uploadMs) +
              (latency ? " latency_ms=" + std::to_string(*latency) : ""));
   frame.payload = {};
+  frame.grid.reset();  // the view keeps what it needs
   shown_ = std::move(frame);
 }
 

@@ -25,6 +25,8 @@
 
 namespace paprsek::client {
 
+class GridFrameView;
+
 /// Exit statuses besides 0 (done) and 1 (error).
 inline constexpr int kExitTimedOut = 3;  // --max-seconds passed first
 inline constexpr int kExitRefused = 4;   // wrong version or token
@@ -59,6 +61,8 @@ class ClientApp final : public InputHandler, public ScriptTarget {
   void onStatus(const LinkStatus& s);
   void onFrame(ReceivedFrame frame);
   void onStats(const proto::Stats& stats);
+  void onTexture(const event::TextureArrived& texture);
+  void showGridFacts(const ReceivedFrame& frame);
   void showNewest();
   void act(Action action);
   void apply(const Change& change);
@@ -75,6 +79,7 @@ class ClientApp final : public InputHandler, public ScriptTarget {
   ClientOptions options_;
   Window window_;
   std::map<proto::StreamMode, std::unique_ptr<FrameView>> views_;
+  GridFrameView* gridView_ = nullptr;  // views_'s grid view, which takes the scenes' textures
   ServerLink link_;
   std::optional<FrameRecorder> recorder_;
   std::optional<ScriptRunner> script_;

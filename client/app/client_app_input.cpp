@@ -145,10 +145,7 @@ void ClientApp::act(Action action) {
       if (!serverHasGrid) notice("grid lines show in grid mode, which this server lacks", false);
       break;
     case Action::ToggleMode:
-      if (serverHasGrid && !views_.count(proto::StreamMode::Grid))
-        notice("grid mode is not available in this client yet", false);
-      else
-        apply(settings_.toggleMode(serverHasGrid));
+      apply(settings_.toggleMode(serverHasGrid));
       break;
     case Action::DepthUp:
       apply(settings_.stepDepth(+1));

@@ -11,6 +11,7 @@
 
 #include "app/window.h"
 #include "net/recording.h"
+#include "view/grid_frame_view.h"
 #include "view/jpeg_frame_view.h"
 #include "view/screenshot.h"
 
@@ -44,13 +45,27 @@ struct Summary {
   }
 };
 
+/// A view per stream mode, the grid view with the recording's textures.
+struct ReplayViews {
+  JpegFrameView jpeg;
+  GridFrameView grid;
+  explicit ReplayViews(const Recording& r) {
+    for (const event::TextureArrived& t : r.textures)
+      grid.setTexture(t.sceneIndex, t.textureId, *t.bitmap);
+  }
+  FrameView& of(proto::StreamMode mode) {
+    return mode == proto::StreamMode::Grid ? static_cast<FrameView&>(grid) : jpeg;
+  }
+};
+
 }  // namespace
 
 int runReplay(const ClientOptions& o) {
-  std::vector<ReceivedFrame> frames = readRecording(*o.replay);
+  Recording recording = readRecording(*o.replay);
+  const std::vector<ReceivedFrame>& frames = recording.frames;
   const proto::FrameInfo& first = frames.front().info;
   Window window(first.width, first.height, o.fullscreen, false, "Paprsek replay");
-  JpegFrameView view;
+  ReplayViews views(recording);
   int total = o.frames.value_or(int(frames.size()));
   Summary decode, upload, draw, all, cpuPresent, cpuDraw, cpuAll;
   int rejected = 0;
@@ -60,6 +75,7 @@ int runReplay(const ClientOptions& o) {
     auto start = Clock::now();
     double cpuStart = threadCpuMs();
     FrameCost cost;
+    FrameView& view = views.of(frame.mode);
     try {
       view.present(frame, cost);
     } catch (const FrameRejected& e) {

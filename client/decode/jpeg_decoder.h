@@ -17,9 +17,6 @@ class JpegRejected : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// True when the first frame marker (SOFn) is baseline (SOF0).
-bool isBaselineJpeg(std::span<const uint8_t> jpeg);
-
 /// 4 bytes per pixel, B, G, R, unused: the layout OpenGL uploads fastest.
 inline constexpr int kDecodedPixelSize = 4;
 

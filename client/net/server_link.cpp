@@ -4,8 +4,10 @@
 #include <utility>
 
 #include "auth/hmac.h"
+#include "decode/grid_decoder.h"
 #include "net/clock.h"
 #include "net/message_stream.h"
+#include "protocol/asset_assembler.h"
 
 namespace paprsek::client {
 namespace {
@@ -52,7 +54,8 @@ class ServerLink::Session {
   proto::Welcome handshake() {
     const LinkOptions& o = link_.options_;
     auto deadline = Clock::now() + o.handshakeTimeout;
-    send(proto::encode(proto::Hello{proto::kProtocolVersion, proto::kCapJpeg, o.clientName}));
+    send(proto::encode(
+        proto::Hello{proto::kProtocolVersion, proto::kCapJpeg | proto::kCapGrid, o.clientName}));
     proto::ServerMessage reply = expect(deadline);
     if (auto* challenge = std::get_if<proto::AuthChallenge>(&reply)) {
       if (!o.token) throw TokenMissing{};
@@ -109,11 +112,20 @@ class ServerLink::Session {
   }
 
   void dispatch(WireMessage m, uint32_t connection) {
+    const proto::MessageType type = proto::typeOf(m.message);
+    if (type != proto::MessageType::SceneAssetChunk) assets_.interruptedBy(type);
     if (auto* frame = std::get_if<proto::Frame>(&m.message)) {
-      link_.outgoing_.confirmSettings(frame->info.settingsSequence);
-      ReceivedFrame r{frame->info, proto::StreamMode::Jpeg, std::move(frame->jpeg),
-                      m.wireBytes, clientNowUs(),           connection};
-      link_.post(event::FrameArrived{std::move(r)});
+      post(ReceivedFrame{frame->info, proto::StreamMode::Jpeg, std::move(frame->jpeg), m.wireBytes,
+                         clientNowUs(), connection});
+    } else if (auto* gridFrame = std::get_if<proto::GridFrame>(&m.message)) {
+      ReceivedFrame r{gridFrame->info, proto::StreamMode::Grid, std::move(gridFrame->grid),
+                      m.wireBytes,     clientNowUs(),           connection};
+      decodeGridPayload(r);  // here, off the window's thread
+      post(std::move(r));
+    } else if (auto* asset = std::get_if<proto::SceneAsset>(&m.message)) {
+      assets_.begin(*asset);
+    } else if (auto* chunk = std::get_if<proto::SceneAssetChunk>(&m.message)) {
+      if (auto done = assets_.add(*chunk)) postTexture(std::move(*done));
     } else if (auto* stats = std::get_if<proto::Stats>(&m.message)) {
       link_.post(event::StatsArrived{std::move(*stats)});
     } else if (auto* pong = std::get_if<proto::Pong>(&m.message)) {
@@ -123,13 +135,28 @@ class ServerLink::Session {
     } else {
       throw proto::ProtocolError(
           proto::ErrorCode::UnexpectedMessage, 0,
-          std::string(proto::messageTypeName(proto::typeOf(m.message))) + " after the handshake");
+          std::string(proto::messageTypeName(type)) + " after the handshake");
+    }
+  }
+
+  void post(ReceivedFrame frame) {
+    link_.outgoing_.confirmSettings(frame.info.settingsSequence);
+    link_.post(event::FrameArrived{std::move(frame)});
+  }
+
+  void postTexture(proto::AssembledAsset asset) {
+    try {
+      link_.post(decodeTexture(std::move(asset)));
+    } catch (const std::runtime_error& e) {
+      // The stream goes on; frames that use the texture are rejected by name.
+      link_.post(event::Problem{std::string("bad scene asset: ") + e.what()});
     }
   }
 
   ServerLink& link_;
   TcpSocket socket_;
   MessageStream stream_;
+  proto::AssetAssembler assets_;
   std::vector<uint8_t> chunk_ = std::vector<uint8_t>(256 * 1024);
   Clock::time_point lastSent_ = Clock::now();
 };

@@ -1,9 +1,5 @@
 #include "net/tcp_socket.h"
 
-#include <fcntl.h>
-#include <netdb.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <sys/socket.h>
@@ -12,65 +8,23 @@
 #include <cerrno>
 #include <cstring>
 
+#include "net/tcp_connect.h"
+
 namespace paprsek::client {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-int remainingMs(Clock::time_point deadline) {
-  auto left = std::chrono::duration_cast<Millis>(deadline - Clock::now()).count();
-  return left < 0 ? 0 : int(left);
-}
 
 std::string errnoText(const std::string& what, int error) {
   return what + ": " + std::strerror(error);
 }
 
-/// A non-blocking connect to one address, bounded by the deadline; the
-/// descriptor stays non-blocking. -1 and errno on failure.
-int connectOne(const addrinfo* a, Clock::time_point deadline) {
-  int fd = ::socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK, a->ai_protocol);
-  if (fd < 0) return -1;
-  int rc = ::connect(fd, a->ai_addr, a->ai_addrlen);
-  if (rc != 0 && errno == EINPROGRESS) {
-    pollfd p{fd, POLLOUT, 0};
-    int error = 0;
-    socklen_t length = sizeof error;
-    if (::poll(&p, 1, remainingMs(deadline)) == 1 &&
-        getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length) == 0 && error == 0)
-      rc = 0;
-    else
-      errno = error ? error : ETIMEDOUT;
-  }
-  if (rc != 0) {
-    int saved = errno;
-    ::close(fd);
-    errno = saved;
-    return -1;
-  }
-  int one = 1;  // camera and ack messages are small: no Nagle delay
-  setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-  return fd;
-}
-
 }  // namespace
 
 TcpSocket::TcpSocket(const std::string& host, uint16_t port, Millis timeout) {
-  addrinfo hints{};
-  hints.ai_family = AF_UNSPEC;
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* found = nullptr;
-  std::string where = host + ":" + std::to_string(port);
-  if (int rc = getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found); rc != 0)
-    throw ConnectionLost(where + ": " + gai_strerror(rc));
-  auto deadline = Clock::now() + timeout;
-  int error = ECONNREFUSED;
-  for (addrinfo* a = found; a && fd_ < 0; a = a->ai_next) {
-    fd_ = connectOne(a, deadline);
-    if (fd_ < 0) error = errno;
+  try {
+    fd_ = net::connectTcp(host, port, timeout, {.nonBlocking = true});
+  } catch (const net::ConnectFailed& e) {
+    throw ConnectionLost(e.what());
   }
-  freeaddrinfo(found);
-  if (fd_ < 0) throw ConnectionLost(errnoText("cannot connect to " + where, error));
 }
 
 TcpSocket::~TcpSocket() {

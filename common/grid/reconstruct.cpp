@@ -89,13 +89,11 @@ void reconstruct(const GridFrame& grid, const TextureSource* textures,
 }
 
 void drawCellOutlines(const GridFrame& grid, uint8_t* image, int width, int height) {
-  static constexpr uint8_t kColors[kCellFillCount][3] = {
-      {40, 220, 60}, {60, 140, 255}, {255, 60, 40}, {255, 220, 0}};
   const int k = grid.scale;
   for (const Cell& cell : grid.cells) {
     const CellBox box = cellBox(grid, cell);
     if (box.pixelCount() == 0) continue;
-    const uint8_t* color = kColors[int(cell.fill)];
+    const uint8_t* color = kOutlineColors[int(cell.fill)];
     auto paint = [&](int x, int y) {
       if (x < width && y < height)
         std::copy(color, color + 3, image + (size_t(y) * size_t(width) + size_t(x)) * 3);

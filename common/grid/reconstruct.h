@@ -46,8 +46,13 @@ void reconstructCell(const GridFrame& grid, const Cell& cell, const TextureSourc
 /// or when it is inconsistent (see validate()).
 void reconstruct(const GridFrame& grid, const TextureSource* textures, std::vector<uint8_t>& image);
 
-/// Draws each leaf cell's outline (top and left edges) in a colour by its
-/// fill, the thesis's grid view, on the displayed RGB8 image of
+/// The grid view's colour of a cell by its fill, RGB8: interpolated green,
+/// textured blue, traced red, corner-filled yellow.
+inline constexpr uint8_t kOutlineColors[kCellFillCount][3] = {
+    {40, 220, 60}, {60, 140, 255}, {255, 60, 40}, {255, 220, 0}};
+
+/// Draws each leaf cell's outline (top and left edges) in its
+/// kOutlineColors colour, the thesis's grid view, on the displayed RGB8 image of
 /// width x height (the traced image shown grid.scale times larger).
 void drawCellOutlines(const GridFrame& grid, uint8_t* image, int width, int height);
 

@@ -1,17 +1,17 @@
 #pragma once
-// Puts grid mode's scene assets back together (docs/PROTOCOL.md, "Grid
-// mode"): each SceneAsset is followed by its chunks, in order, back to
-// back; a finished asset is decoded as a texture bitmap. Anything out of
-// order, of the wrong size or undecodable throws AssetError naming it.
+// Collects grid mode's scene textures for the probe (docs/PROTOCOL.md,
+// "Grid mode"): the chunk sequence is checked by proto::AssetAssembler,
+// textures must come in id order, and each finished one is decoded as a
+// texture bitmap. Anything out of order, of the wrong size or undecodable
+// throws AssetError naming it.
 
 #include <map>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "grid/texture_bitmap.h"
-#include "protocol/messages.h"
+#include "protocol/asset_assembler.h"
 
 namespace paprsek::probe {
 
@@ -24,8 +24,8 @@ class AssetAssembler {
  public:
   void onAsset(const proto::SceneAsset& asset);
   void onChunk(const proto::SceneAssetChunk& chunk);
-  /// Any message other than a chunk: throws when an asset is unfinished.
-  void onOtherMessage(const char* typeName) const;
+  /// Any message other than an asset or chunk: throws when an asset is unfinished.
+  void onOtherMessage(proto::MessageType type) const;
 
   /// The scene's textures, once all have arrived; null before, or when the
   /// scene sent none.
@@ -41,11 +41,9 @@ class AssetAssembler {
     std::shared_ptr<const grid::BitmapTextures> complete;
     int deliveries = 0;
   };
-  void finish();
+  void finish(const proto::AssembledAsset& asset);
 
-  std::optional<proto::SceneAsset> current_;  // the asset whose chunks are due
-  std::vector<uint8_t> data_;
-  uint32_t chunksSeen_ = 0;
+  proto::AssetAssembler sequence_;
   std::map<uint16_t, SceneTextures> scenes_;
   uint64_t bytes_ = 0;
 };

@@ -105,7 +105,7 @@ std::optional<proto::ServerMessage> ProbeClient::receive(Millis timeout) {
     else if (auto* chunk = std::get_if<proto::SceneAssetChunk>(&*m))
       assets_.onChunk(*chunk);
     else {
-      assets_.onOtherMessage(proto::messageTypeName(proto::typeOf(*m)));
+      assets_.onOtherMessage(proto::typeOf(*m));
       return m;
     }
   }

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
+#include <iostream>
+
 #include "client_harness.h"
 #include "protocol/settings.h"
 #include "render/texture/image_io.h"
@@ -35,6 +38,39 @@ TEST(ClientEndToEnd, ThePictureMatchesTheServersReferenceRender) {
   EXPECT_LT(db, 60.0);  // a JPEG, not the reference itself
 }
 
+/// The client in grid mode (Tab) shows scene `key` as the server's reference
+/// render of it, within the grid's subsampling.
+double gridModePsnr(const std::string& sceneKey, const std::string& sceneFile,
+                    const std::string& stem) {
+  VirtualDisplay display;
+  TestServer server;
+  std::string dir = tempDir(stem);
+  writeFile(dir + "/s.txt", std::string(kQuiet) + "key " + sceneKey + "\nkey Tab\nsynced\nshot " +
+                                dir + "/client.png\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  EXPECT_EQ(client.finish(), 0) << client.log();
+  EXPECT_GE(findLine(client.lines(), "mode=grid"), 0) << client.log();
+  EXPECT_EQ(findLine(client.lines(), "error "), -1) << client.log();
+  ChildProcess render(PAPRSEK_RENDER_BIN, {PAPRSEK_SOURCE_DIR "/scenes/" + sceneFile, "-o",
+                                           dir + "/reference.png", "--size", "320x240"});
+  EXPECT_EQ(render.wait(Millis(60000)), 0) << render.stderrText();
+  double db = psnr(readImage(dir + "/client.png"), readImage(dir + "/reference.png"));
+  std::cout << sceneFile << " in grid mode: PSNR " << db << " dB\n";
+  return db;
+}
+
+TEST(ClientEndToEnd, GridModeShowsTheServersReferenceRender) {
+  double db = gridModePsnr("2", "mirrors.json", "grid-mirrors");
+  RecordProperty("psnr_db", std::to_string(db));
+  EXPECT_GE(db, 30.0);
+}
+
+TEST(ClientEndToEnd, GridModeShowsATexturedSceneWithItsTextures) {
+  double db = gridModePsnr("3", "textured.json", "grid-textured");
+  RecordProperty("psnr_db", std::to_string(db));
+  EXPECT_GE(db, 30.0);
+}
+
 TEST(ClientEndToEnd, SceneTextureRefinementAndModeKeysTakeEffect) {
   VirtualDisplay display;
   TestServer server;
@@ -45,7 +81,7 @@ TEST(ClientEndToEnd, SceneTextureRefinementAndModeKeysTakeEffect) {
                                 dir +
                                 "/plain.png\n"
                                 "key 1\nsynced\nkey 2\nsynced\n"
-                                "key Tab\nkey R\nsynced\nwait 1.5\nquit\n");
+                                "key Tab\nsynced\nkey R\nsynced\nwait 1.5\nquit\n");
   ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
   ASSERT_EQ(client.finish(), 0) << client.log();
   const auto& lines = client.lines();
@@ -53,14 +89,19 @@ TEST(ClientEndToEnd, SceneTextureRefinementAndModeKeysTakeEffect) {
   int plain = findLine(lines, "sent textures=false", textured);
   int spheres = findLine(lines, "scene=0 ", plain);
   int mirrors = findLine(lines, "scene=1 ", spheres);
-  int grid = findLine(lines, "notice grid mode is not available from this server yet", mirrors);
-  int refine = findLine(lines, "sent refinement=true", mirrors);
-  int refined = findLine(lines, "kind=refined", refine);
+  int tab = findLine(lines, "sent stream_mode=", mirrors);
+  int grid = findLine(lines, "mode=grid", tab);
+  int refine = findLine(lines, "sent refinement=true", grid);
+  // A refinement: full quality, or anti-aliased when that one came at once
+  // and superseded it before it was shown (latest wins).
+  int refined = std::max(findLine(lines, "kind=refined", refine),
+                         findLine(lines, "kind=anti-aliased", refine));
   EXPECT_GE(textured, 0) << client.log();
   EXPECT_GT(plain, textured);
   EXPECT_GT(spheres, plain);
   EXPECT_GT(mirrors, spheres);
-  EXPECT_GT(grid, mirrors);
+  EXPECT_GT(tab, mirrors) << client.log();
+  EXPECT_GT(grid, tab) << client.log();  // Tab: the server streams the grid
   EXPECT_GT(refined, refine) << client.log();
   // Textures off changes the picture of the textured scene.
   EXPECT_LT(psnr(readImage(dir + "/textured.png"), readImage(dir + "/plain.png")), 30.0);

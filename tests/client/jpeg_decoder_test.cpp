@@ -8,6 +8,8 @@
 #include <cstring>
 #include <vector>
 
+#include "protocol/jpeg_baseline.h"
+
 namespace paprsek::client {
 namespace {
 
@@ -84,7 +86,7 @@ TEST(JpegDecoder, RejectsHugeDimensionsBeforeDecoding) {
 TEST(JpegDecoder, RejectsProgressiveJpeg) {
   JpegDecoder d;
   auto j = makeJpeg(64, 48, 9, 9, 9, TJFLAG_PROGRESSIVE);
-  EXPECT_FALSE(isBaselineJpeg(j));
+  EXPECT_FALSE(proto::isBaselineJpeg(j));
   EXPECT_EQ(rejection(d, j, 64, 48), "JPEG is not baseline (progressive or other)");
 }
 
@@ -96,7 +98,7 @@ TEST(JpegDecoder, RejectsThousandsOfScans) {
   std::vector<uint8_t> hostile(j.begin(), j.begin() + std::ptrdiff_t(eoi));
   for (int i = 0; i < 2000; ++i) hostile.insert(hostile.end(), scan.begin(), scan.end());
   hostile.push_back(0xFF), hostile.push_back(0xD9);
-  EXPECT_TRUE(isBaselineJpeg(hostile));          // passes the header checks...
+  EXPECT_TRUE(proto::isBaselineJpeg(hostile));   // passes the header checks...
   EXPECT_NE(rejection(d, hostile, 64, 48), "");  // ...but not the decoder
 }
 

@@ -66,37 +66,38 @@ TEST(SceneAssets, AssemblerRefusesBadSequences) {
   EXPECT_EQ(errorOf([&] {
               a.onChunk({0, 0, 0, {1}});
             }),
-            "SceneAssetChunk: scene 0 texture 0 without a SceneAsset before it");
+            "SceneAssetChunk: no SceneAsset before it");
   EXPECT_EQ(errorOf([&] {
               a.onAsset({0, 1, 2, 10, 1});
             }),
-            "SceneAsset: scene 0 texture 1 of 2 out of order (expected texture 0 of 0)");
+            "SceneAsset: texture 1 of 2 of scene 0 out of order (expected texture 0 of 0)");
   a.onAsset({0, 0, 2, 10, 2});
   EXPECT_EQ(errorOf([&] {
               a.onChunk({0, 0, 4, {1, 2}});
             }),
-            "SceneAssetChunk: scene 0 texture 0: offset 4, expected 0");
-  EXPECT_EQ(errorOf([&] {
-              a.onChunk({1, 0, 0, {1, 2}});
-            }),
-            "SceneAssetChunk: scene 1 texture 0 while scene 0 texture 0 is unfinished");
+            "SceneAssetChunk: texture 0 of scene 0: offset 4, expected 0");
+  EXPECT_EQ(
+      errorOf([&] {
+        a.onChunk({1, 0, 0, {1, 2}});
+      }),
+      "SceneAssetChunk: texture 0 of scene 1 while texture 0 of scene 0 has 2 chunks to come");
   EXPECT_EQ(errorOf([&] {
               a.onChunk({0, 0, 0, std::vector<uint8_t>(11)});
             }),
-            "SceneAssetChunk: scene 0 texture 0: more than the announced 10 bytes in 2 chunks");
-  EXPECT_EQ(errorOf([&] { a.onOtherMessage("GridFrame"); }),
-            "GridFrame before scene 0 texture 0 was complete (0 of 2 chunks)");
+            "SceneAssetChunk: texture 0 of scene 0: bytes past the announced 10");
+  EXPECT_EQ(errorOf([&] { a.onOtherMessage(proto::MessageType::GridFrame); }),
+            "GridFrame: arrived while texture 0 of scene 0 has 2 chunks to come");
   EXPECT_EQ(errorOf([&] {
               a.onChunk({0, 0, 0, std::vector<uint8_t>(10)});
             }),
-            "SceneAssetChunk: scene 0 texture 0: complete after 1 chunks, 2 announced");
+            "SceneAssetChunk: texture 0 of scene 0: 1 of 2 chunks hold 10 of 10 bytes");
 }
 
 TEST(SceneAssets, AssemblerRefusesBytesThatAreNoTexture) {
   AssetAssembler a;
   a.onAsset({0, 0, 1, 4, 1});
   std::string e = errorOf([&] { a.onChunk({0, 0, 0, {1, 2, 3, 4}}); });
-  EXPECT_EQ(e.rfind("SceneAssetChunk: scene 0 texture 0: ", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("SceneAssetChunk: texture 0 of scene 0: ", 0), 0u) << e;
   EXPECT_FALSE(a.textures(0));
 }
 

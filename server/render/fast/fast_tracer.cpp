@@ -3,30 +3,13 @@
 #include "render/core/tracer_impl.h"
 #include "render/fast/fast_queries.h"
 #include "render/fast/packet_shader.h"
+#include "render/fast/primary_rays.h"
 
 namespace paprsek {
 namespace {
 
 /// Packet footprints on the image: 4x4, 4x2 or 2x2 pixels.
 constexpr int blockWidth(int n) { return n >= 8 ? 4 : 2; }
-
-/// Camera::ray for every lane at once: image points (px, py) in pixels.
-template <int N>
-RayPacket<N> primaryRays(const Camera& cam, const vfloat<N>& px, const vfloat<N>& py, int width,
-                         int height) {
-  const float aspect = float(width) / float(height), t = cam.tanHalfFov();
-  const vfloat<N> sx = (2.0f * px / float(width) - 1.0f) * t * aspect;
-  const vfloat<N> sy = (1.0f - 2.0f * py / float(height)) * t;
-  const Vec3 f = cam.forward(), r = cam.right(), u = cam.up();
-  RayPacket<N> p;
-  p.dx = f.x + r.x * sx + u.x * sy;
-  p.dy = f.y + r.y * sx + u.y * sy;
-  p.dz = f.z + r.z * sx + u.z * sy;
-  const vfloat<N> len = stdx::sqrt(p.dx * p.dx + p.dy * p.dy + p.dz * p.dz);
-  p.dx /= len, p.dy /= len, p.dz /= len;
-  p.ox = cam.eye().x, p.oy = cam.eye().y, p.oz = cam.eye().z;
-  return p;
-}
 
 }  // namespace
 

@@ -2,29 +2,9 @@
 
 #include <algorithm>
 
+#include "render/fast/primary_rays.h"
+
 namespace paprsek {
-namespace {
-
-/// Camera::ray for every lane at once (as the fast tracer makes its
-/// primary packets, so the same pixel gets the very same ray).
-RayPacket<kPointLanes> primaryRays(const Camera& cam, const vfloat<kPointLanes>& px,
-                                   const vfloat<kPointLanes>& py, int width, int height) {
-  const float aspect = float(width) / float(height), t = cam.tanHalfFov();
-  const vfloat<kPointLanes> sx = (2.0f * px / float(width) - 1.0f) * t * aspect;
-  const vfloat<kPointLanes> sy = (1.0f - 2.0f * py / float(height)) * t;
-  const Vec3 f = cam.forward(), r = cam.right(), u = cam.up();
-  RayPacket<kPointLanes> p;
-  p.dx = f.x + r.x * sx + u.x * sy;
-  p.dy = f.y + r.y * sx + u.y * sy;
-  p.dz = f.z + r.z * sx + u.z * sy;
-  const vfloat<kPointLanes> len = stdx::sqrt(p.dx * p.dx + p.dy * p.dy + p.dz * p.dz);
-  p.dx /= len, p.dy /= len, p.dz /= len;
-  p.ox = cam.eye().x, p.oy = cam.eye().y, p.oz = cam.eye().z;
-  return p;
-}
-
-}  // namespace
-
 PointTracer::PointTracer(const FastScene& scene, const World& world, const FrameRequest& request,
                          TraceCounters& counters)
     : request_(request), shader_(scene, world, request.settings, counters) {}

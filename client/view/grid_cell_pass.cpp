@@ -1,0 +1,220 @@
+#include "view/grid_cell_pass.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "view/grid_shaders.h"
+
+namespace paprsek::client {
+namespace {
+
+constexpr int kAtlasShift = 11;  // the atlas's rows hold 2048 traced pixels
+constexpr int kAtlasWidth = 1 << kAtlasShift;
+// The atlas (and every texture here) is RGBA8 even though the pixels are
+// RGB: software rasterisers read four-byte texels on their fast path.
+
+// Texture units.
+constexpr GLint kCellsUnit = 0, kSamplesUnit = 1, kImageUnit = 2;
+
+GLuint bufferTexture(const StreamBuffer& buffer, GLenum format) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_BUFFER, texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, format, buffer.id());
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  return texture;
+}
+
+template <class T>
+std::span<const uint8_t> bytesOf(const std::vector<T>& v) {
+  return {reinterpret_cast<const uint8_t*>(v.data()), v.size() * sizeof(T)};
+}
+
+void bindTexture(GLint unit, GLenum target, GLuint texture) {
+  glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+  glBindTexture(target, texture);
+}
+
+GlProgram compile(const shaders::ProgramSource& source) {
+  return GlProgram(source.vertex.c_str(), source.fragment.c_str());
+}
+
+}  // namespace
+
+StreamBuffer::StreamBuffer(GLenum target) : target_(target) {
+  glGenBuffers(1, &buffer_);
+  write(std::vector<uint8_t>(16));  // texture buffers need storage to be complete
+}
+
+StreamBuffer::~StreamBuffer() { glDeleteBuffers(1, &buffer_); }
+
+bool StreamBuffer::write(std::span<const uint8_t> bytes) {
+  if (bytes.empty()) return false;
+  glBindBuffer(target_, buffer_);
+  const bool grow = bytes.size() > capacity_;
+  if (grow) {
+    capacity_ = std::max(bytes.size(), capacity_ + capacity_ / 2);
+    glBufferData(target_, GLsizeiptr(capacity_), nullptr, GL_DYNAMIC_DRAW);
+  }
+  glBufferSubData(target_, 0, GLsizeiptr(bytes.size()), bytes.data());
+  glBindBuffer(target_, 0);
+  return grow;
+}
+
+GridCellPass::GridCellPass()
+    : interpolated_(compile(shaders::interpolatedCells())),
+      traced_(compile(shaders::tracedCells())),
+      corner_(compile(shaders::cornerCells())),
+      textured_(compile(shaders::texturedCells())) {
+  glGenVertexArrays(1, &vertexArray_);
+  cellTexture_ = bufferTexture(cells_, GL_RGBA32UI);
+  colorTexture_ = bufferTexture(colors_, GL_RGBA32F);
+  texturedTexture_ = bufferTexture(texturedSamples_, GL_RGBA32F);
+  glGenTextures(1, &atlas_);
+  glBindTexture(GL_TEXTURE_2D, atlas_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kAtlasWidth, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+  atlasRows_ = 1;
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels_);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);
+}
+
+GridCellPass::~GridCellPass() {
+  GLuint textures[4] = {cellTexture_, colorTexture_, texturedTexture_, atlas_};
+  glDeleteTextures(4, textures);
+  glDeleteVertexArrays(1, &vertexArray_);
+}
+
+std::optional<std::string> GridCellPass::checkLimits(const grid::GridFrame& grid) const {
+  if (grid.width > maxTextureSize_ || grid.height > maxTextureSize_)
+    return "a " + std::to_string(grid.width) + "x" + std::to_string(grid.height) +
+           " traced image: larger than this GPU's textures (" + std::to_string(maxTextureSize_) +
+           ")";
+  // A cell takes three texels of its buffer; a sample two (textured) or one.
+  const size_t texels = std::max(grid.cells.size() * 3, grid.samples.size() * 2);
+  if (texels > size_t(maxBufferTexels_))
+    return std::to_string(grid.cells.size()) + " cells of " + std::to_string(grid.samples.size()) +
+           " samples: more than this GPU's texture buffers (" + std::to_string(maxBufferTexels_) +
+           " texels) hold";
+  const size_t pixels = grid.tracedPixels.size() / 3;
+  if ((pixels + kAtlasWidth - 1) / kAtlasWidth > size_t(maxTextureSize_))
+    return std::to_string(pixels) + " traced pixels: more than this GPU's textures hold";
+  return std::nullopt;
+}
+
+void GridCellPass::upload(const GridDrawList& list, std::span<const uint8_t> tracedPixels) {
+  reserveQuads(list.cells.size());
+  cells_.write(bytesOf(list.cells));
+  colors_.write(bytesOf(list.colors));
+  texturedSamples_.write(bytesOf(list.textured));
+  uploadAtlas(tracedPixels);
+}
+
+void GridCellPass::reserveQuads(size_t cells) {
+  if (cells <= quadCapacity_) return;
+  quadCapacity_ = std::max(cells, quadCapacity_ * 2);
+  // Cell c is vertices 4c .. 4c + 3 (corners TL, TR, BL, BR): two triangles
+  // whose last, provoking, vertices are both the cell's.
+  std::vector<uint32_t> indices(quadCapacity_ * 6);
+  for (uint32_t c = 0; c < quadCapacity_; ++c) {
+    const uint32_t v = c * 4, quad[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
+    std::copy(quad, quad + 6, indices.begin() + c * 6);
+  }
+  glBindVertexArray(vertexArray_);
+  quadIndices_.write(bytesOf(indices));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quadIndices_.id());  // recorded in the vertex array
+  glBindVertexArray(0);
+}
+
+void GridCellPass::uploadAtlas(std::span<const uint8_t> tracedPixels) {
+  const size_t pixels = tracedPixels.size() / 3;
+  if (pixels == 0) return;
+  const int fullRows = int(pixels / kAtlasWidth), rest = int(pixels % kAtlasWidth);
+  const int rows = fullRows + (rest > 0);
+  glBindTexture(GL_TEXTURE_2D, atlas_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  if (rows > atlasRows_) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kAtlasWidth, rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 nullptr);
+    atlasRows_ = rows;
+  }
+  // The pixels as they travelled: whole rows, then the last, shorter one.
+  if (fullRows > 0)
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kAtlasWidth, fullRows, GL_RGB, GL_UNSIGNED_BYTE,
+                    tracedPixels.data());
+  if (rest > 0)
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, fullRows, rest, 1, GL_RGB, GL_UNSIGNED_BYTE,
+                    tracedPixels.data() + size_t(fullRows) * kAtlasWidth * 3);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void GridCellPass::drawQuads(const CellRun& run) {
+  if (run.count == 0) return;
+  // The base vertex makes gl_VertexID count from the run's first cell.
+  glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(run.count * 6), GL_UNSIGNED_INT, nullptr,
+                           GLint(run.first * 4));
+}
+
+void GridCellPass::use(const GlProgram& p, int width, int height) {
+  glUseProgram(p.id());
+  glUniform2f(p.uniform("imageSize"), float(width), float(height));
+  glUniform1f(p.uniform("imageHeight"), float(height));
+  glUniform1i(p.uniform("cells"), kCellsUnit);
+}
+
+void GridCellPass::draw(const GridDrawList& list, int width, int height,
+                        const GridTextures& textures, uint16_t scene) {
+  glBindVertexArray(vertexArray_);
+  bindTexture(kCellsUnit, GL_TEXTURE_BUFFER, cellTexture_);
+  drawUntextured(list, width, height);
+  if (!list.groups.empty()) drawTextured(list, width, height, textures, scene);
+  bindTexture(kImageUnit, GL_TEXTURE_2D, 0);
+  bindTexture(kSamplesUnit, GL_TEXTURE_BUFFER, 0);
+  bindTexture(kCellsUnit, GL_TEXTURE_BUFFER, 0);
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+void GridCellPass::drawUntextured(const GridDrawList& list, int width, int height) {
+  bindTexture(kSamplesUnit, GL_TEXTURE_BUFFER, colorTexture_);
+  bindTexture(kImageUnit, GL_TEXTURE_2D, atlas_);
+  if (list.interpolated.count > 0) {
+    use(interpolated_, width, height);
+    glUniform1i(interpolated_.uniform("colors"), kSamplesUnit);
+    drawQuads(list.interpolated);
+  }
+  if (list.corner.count > 0) {
+    use(corner_, width, height);
+    glUniform1i(corner_.uniform("colors"), kSamplesUnit);
+    drawQuads(list.corner);
+  }
+  if (list.traced.count > 0) {
+    use(traced_, width, height);
+    glUniform1i(traced_.uniform("atlas"), kImageUnit);
+    glUniform1i(traced_.uniform("atlasShift"), kAtlasShift);
+    drawQuads(list.traced);
+  }
+}
+
+void GridCellPass::drawTextured(const GridDrawList& list, int width, int height,
+                                const GridTextures& textures, uint16_t scene) {
+  use(textured_, width, height);
+  glUniform1i(textured_.uniform("textured"), kSamplesUnit);
+  glUniform1i(textured_.uniform("bitmap"), kImageUnit);
+  bindTexture(kSamplesUnit, GL_TEXTURE_BUFFER, texturedTexture_);
+  for (const TextureGroup& g : list.groups) {
+    const GridTexture* t = textures.find(scene, g.texture);
+    if (!t) continue;  // present() rejects such frames; never drawn
+    bindTexture(kImageUnit, GL_TEXTURE_2D, t->texture);
+    glUniform1f(textured_.uniform("period"), t->period);
+    glUniform1i(textured_.uniform("repeatWrap"), t->repeat);
+    drawQuads(g.run);
+  }
+}
+
+}  // namespace paprsek::client

@@ -1,0 +1,78 @@
+#pragma once
+// Draws a grid's leaf cells into the bound framebuffer of the traced size:
+// the cell records and the samples as texture buffers, the traced pixels as
+// a patch atlas, and a quad of two triangles per cell from a shared index
+// buffer: a draw per fill, with its own program, and per texture. One draw
+// of many quads, not instances: software rasterisers pay per instance.
+
+#include <epoxy/gl.h>
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "grid/grid_frame.h"
+#include "view/gl_program.h"
+#include "view/grid_draw_list.h"
+#include "view/grid_textures.h"
+
+namespace paprsek::client {
+
+/// A buffer object whose storage grows and is then reused: fresh storage
+/// every frame costs page faults on every byte.
+class StreamBuffer {
+ public:
+  explicit StreamBuffer(GLenum target);
+  ~StreamBuffer();
+  StreamBuffer(const StreamBuffer&) = delete;
+  StreamBuffer& operator=(const StreamBuffer&) = delete;
+  /// Writes `bytes` at the start; true when the storage was made anew.
+  bool write(std::span<const uint8_t> bytes);
+  GLuint id() const { return buffer_; }
+
+ private:
+  GLenum target_;
+  GLuint buffer_ = 0;
+  size_t capacity_ = 0;
+};
+
+class GridCellPass {
+ public:
+  GridCellPass();
+  ~GridCellPass();
+  GridCellPass(const GridCellPass&) = delete;
+  GridCellPass& operator=(const GridCellPass&) = delete;
+
+  /// Why `grid` cannot be drawn on this GPU (too many cells, samples or
+  /// traced pixels for its limits), or nothing.
+  std::optional<std::string> checkLimits(const grid::GridFrame& grid) const;
+  /// Uploads the frame's cells, samples and traced pixels.
+  void upload(const GridDrawList& list, std::span<const uint8_t> tracedPixels);
+  /// Draws them into the bound framebuffer, whose viewport is the traced
+  /// image of `width x height`, with the textures of `scene`.
+  void draw(const GridDrawList& list, int width, int height, const GridTextures& textures,
+            uint16_t scene);
+
+ private:
+  void reserveQuads(size_t cells);
+  void drawQuads(const CellRun& run);
+  void use(const GlProgram& program, int width, int height);
+  void drawUntextured(const GridDrawList& list, int width, int height);
+  void drawTextured(const GridDrawList& list, int width, int height, const GridTextures& textures,
+                    uint16_t scene);
+  void uploadAtlas(std::span<const uint8_t> tracedPixels);
+
+  GlProgram interpolated_, traced_, corner_, textured_;
+  GLuint vertexArray_ = 0;
+  StreamBuffer quadIndices_{GL_ELEMENT_ARRAY_BUFFER};
+  size_t quadCapacity_ = 0;  // cells the index buffer has quads for
+  StreamBuffer cells_{GL_TEXTURE_BUFFER}, colors_{GL_TEXTURE_BUFFER},
+      texturedSamples_{GL_TEXTURE_BUFFER};
+  GLuint cellTexture_ = 0, colorTexture_ = 0, texturedTexture_ = 0;  // views of them
+  GLuint atlas_ = 0;  // traced pixels, rows of kAtlasWidth
+  int atlasRows_ = 0;
+  GLint maxBufferTexels_ = 0, maxTextureSize_ = 0;
+};
+
+}  // namespace paprsek::client

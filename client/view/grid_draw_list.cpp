@@ -1,0 +1,110 @@
+#include "view/grid_draw_list.h"
+
+#include <algorithm>
+
+#include "grid/cell_geometry.h"
+#include "grid/reconstruct.h"
+
+namespace paprsek::client {
+namespace {
+
+using grid::Cell;
+using grid::CellFill;
+using grid::GridFrame;
+
+CellRecord recordOf(const GridFrame& grid, const Cell& cell, uint32_t traced) {
+  const grid::CellBox b = grid::cellBox(grid, cell);
+  CellRecord c;
+  c.pixels[0] = uint16_t(b.columns.begin), c.pixels[1] = uint16_t(b.columns.end);
+  c.pixels[2] = uint16_t(b.rows.begin), c.pixels[3] = uint16_t(b.rows.end);
+  c.box[0] = b.x0, c.box[1] = b.y0, c.box[2] = b.x1, c.box[3] = b.y1;
+  std::copy(cell.corners.begin(), cell.corners.end(), c.corners);
+  c.fill = uint32_t(cell.fill);
+  c.traced = traced;
+  return c;
+}
+
+void packSamples(const GridFrame& grid, bool anyTextured, GridDrawList& list) {
+  list.colors.resize(grid.samples.size() * 4);
+  list.textured.resize(anyTextured ? grid.samples.size() * 8 : 0);
+  float* c = list.colors.data();
+  for (const grid::Sample& s : grid.samples) {
+    c[0] = s.color.r, c[1] = s.color.g, c[2] = s.color.b, c[3] = 0;
+    c += 4;
+  }
+  if (!anyTextured) return;
+  float* t = list.textured.data();
+  for (const grid::Sample& s : grid.samples) {
+    t[0] = s.u, t[1] = s.v, t[2] = s.modulate.r, t[3] = s.modulate.g;
+    t[4] = s.modulate.b, t[5] = s.add.r, t[6] = s.add.g, t[7] = s.add.b;
+    t += 8;
+  }
+}
+
+/// Sorts the textured cells by texture and makes a group of each texture.
+void groupTextured(const GridFrame& grid, std::vector<CellRecord>& cells, GridDrawList& list) {
+  auto textureOf = [&](const CellRecord& c) {
+    return grid.samples[c.corners[grid::kTopLeft]].texture;
+  };
+  std::stable_sort(cells.begin(), cells.end(), [&](const CellRecord& a, const CellRecord& b) {
+    return textureOf(a) < textureOf(b);
+  });
+  for (const CellRecord& c : cells) {
+    const int32_t texture = textureOf(c);
+    if (list.groups.empty() || list.groups.back().texture != texture)
+      list.groups.push_back({texture, {uint32_t(list.cells.size()), 0}});
+    ++list.groups.back().run.count;
+    list.cells.push_back(c);
+  }
+}
+
+CellRun append(std::vector<CellRecord>& cells, const std::vector<CellRecord>& run) {
+  CellRun r{uint32_t(cells.size()), uint32_t(run.size())};
+  cells.insert(cells.end(), run.begin(), run.end());
+  return r;
+}
+
+}  // namespace
+
+void buildDrawList(const GridFrame& grid, GridDrawList& list) {
+  for (auto& run : list.byFill) run.clear();
+  uint32_t traced = 0;  // traced pixels travel in cell order
+  bool anyTextured = false;
+  for (const Cell& cell : grid.cells) {
+    CellRecord c = recordOf(grid, cell, traced);
+    const uint32_t pixels = uint32_t((c.pixels[1] - c.pixels[0]) * (c.pixels[3] - c.pixels[2]));
+    if (pixels == 0) continue;  // a cell narrower than a pixel owns none
+    if (cell.fill == CellFill::Traced) traced += pixels;
+    anyTextured |= cell.fill == CellFill::Textured;
+    list.byFill[int(cell.fill)].push_back(c);
+  }
+  list.cells.clear();
+  list.groups.clear();
+  list.cells.reserve(grid.cells.size());
+  list.interpolated = append(list.cells, list.byFill[int(CellFill::Interpolate)]);
+  list.traced = append(list.cells, list.byFill[int(CellFill::Traced)]);
+  list.corner = append(list.cells, list.byFill[int(CellFill::Corner)]);
+  groupTextured(grid, list.byFill[int(CellFill::Textured)], list);
+  packSamples(grid, anyTextured, list);
+}
+
+void buildOutlines(const GridFrame& grid, std::vector<OutlineRect>& rects) {
+  const int k = grid.scale;
+  rects.clear();
+  rects.reserve(grid.cells.size() * 2);
+  for (const Cell& cell : grid.cells) {
+    const grid::CellBox b = grid::cellBox(grid, cell);
+    if (b.pixelCount() == 0) continue;
+    const uint8_t* rgb = grid::kOutlineColors[int(cell.fill)];
+    const int x0 = b.columns.begin * k, x1 = b.columns.end * k;
+    const int y0 = b.rows.begin * k, y1 = b.rows.end * k;
+    OutlineRect top{{uint16_t(x0), uint16_t(y0), uint16_t(x1), uint16_t(y0 + 1)},
+                    {rgb[0], rgb[1], rgb[2], 0}};
+    OutlineRect left{{uint16_t(x0), uint16_t(y0), uint16_t(x0 + 1), uint16_t(y1)},
+                     {rgb[0], rgb[1], rgb[2], 0}};
+    rects.push_back(top);
+    rects.push_back(left);
+  }
+}
+
+}  // namespace paprsek::client

@@ -1,0 +1,63 @@
+#pragma once
+// A grid frame turned into what the GPU draws (no OpenGL here): a record
+// per leaf cell with its pixel rectangle and corner samples, the samples'
+// values as flat float arrays, all read by the vertex shader from texture
+// buffers, and the traced cells' pixels as they travel (a patch atlas).
+// Cells come in runs of one fill, each drawn by its own shader (a software
+// rasteriser runs every branch of a shader), the textured ones grouped by
+// texture, so each texture is bound once per frame.
+
+#include <cstdint>
+#include <vector>
+
+#include "grid/grid_frame.h"
+
+namespace paprsek::client {
+
+/// One leaf cell as the vertex shader reads it: three RGBA32UI texels.
+struct CellRecord {
+  uint16_t pixels[4];   // columns begin, end, rows begin, end (cell_geometry.h)
+  uint32_t fill;        // grid::CellFill
+  uint32_t traced;      // Traced cells: index of the first pixel in the atlas
+  float box[4];         // x0, y0, x1, y1: the cell's corners in image coordinates
+  uint32_t corners[4];  // sample indices, TL TR BL BR
+};
+static_assert(sizeof(CellRecord) == 48);
+
+/// Consecutive cells of `cells`.
+struct CellRun {
+  uint32_t first = 0, count = 0;
+};
+
+/// Consecutive textured cells of one texture.
+struct TextureGroup {
+  int32_t texture = -1;
+  CellRun run;
+};
+
+/// A line of the grid overlay (G): a rectangle in displayed-frame pixels.
+struct OutlineRect {
+  uint16_t rect[4];  // x0, y0, x1, y1, half-open
+  uint8_t color[4];  // RGB, then padding
+};
+static_assert(sizeof(OutlineRect) == 12);
+
+struct GridDrawList {
+  std::vector<CellRecord> cells;  // the runs below, one after another
+  CellRun interpolated, traced, corner;
+  std::vector<TextureGroup> groups;  // the textured cells, after the others
+  std::vector<float> colors;         // 4 per sample: r, g, b, 0
+  std::vector<float> textured;  // 8 per sample when any cell is textured: u, v, modulate, add, 0
+  std::vector<CellRecord> byFill[grid::kCellFillCount];  // scratch, kept for its storage
+};
+
+/// Fills `list` from a validated grid (decodeGrid validates), reusing its
+/// storage from frame to frame.
+void buildDrawList(const grid::GridFrame& grid, GridDrawList& list);
+
+/// The outlines drawCellOutlines paints (reconstruct.h), as rectangles:
+/// each leaf's top and left edges at the displayed scale, in cell order, so
+/// later ones cover earlier ones as there.
+void buildOutlines(const grid::GridFrame& grid, std::vector<OutlineRect>& rects);
+
+}  // namespace paprsek::client

@@ -1,0 +1,41 @@
+#pragma once
+// The scenes' textures on the GPU for grid mode: one GL texture per scene
+// and texture id, the bitmap uploaded bottom row first (v up), GL_LINEAR
+// without mipmaps and the bitmap's wrap, as the reconstruction rule samples.
+
+#include <epoxy/gl.h>
+
+#include <cstdint>
+#include <map>
+#include <utility>
+
+#include "grid/texture_bitmap.h"
+
+namespace paprsek::client {
+
+struct GridTexture {
+  GLuint texture = 0;
+  bool repeat = true;
+  float period = 1;  // texture-space units the bitmap spans
+};
+
+class GridTextures {
+ public:
+  GridTextures() = default;
+  ~GridTextures();
+  GridTextures(const GridTextures&) = delete;
+  GridTextures& operator=(const GridTextures&) = delete;
+
+  /// Uploads a validated bitmap as texture `id` of `scene`, replacing any
+  /// texture there before.
+  void upload(uint16_t scene, int32_t id, const grid::TextureBitmap& bitmap);
+  /// Nothing when that texture has not arrived.
+  const GridTexture* find(uint16_t scene, int32_t id) const;
+  /// Forgets the scene's textures from `count` on (its list got shorter).
+  void keepFirst(uint16_t scene, int32_t count);
+
+ private:
+  std::map<std::pair<uint16_t, int32_t>, GridTexture> textures_;
+};
+
+}  // namespace paprsek::client
