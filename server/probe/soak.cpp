@@ -25,7 +25,7 @@ std::vector<SettingEntry> randomSettings(std::mt19937& rng) {
   const auto& size = kSizes[pick(4)];
   std::vector<SettingEntry> s{{SettingKey::Width, int64_t(size[0])},
                               {SettingKey::Height, int64_t(size[1])}};
-  switch (pick(6)) {
+  switch (pick(8)) {
     case 0:
       s.push_back({SettingKey::Shadows, pick(2) == 0});
       break;
@@ -40,6 +40,17 @@ std::vector<SettingEntry> randomSettings(std::mt19937& rng) {
       break;
     case 4:
       s.push_back({SettingKey::AnimationPaused, pick(2) == 0});
+      break;
+    case 5: {  // grid mode, on one of the thesis's base grids
+      static constexpr int64_t kGrids[][2] = {{20, 15}, {40, 30}, {80, 60}};
+      const auto& g = kGrids[pick(3)];
+      s.push_back({SettingKey::StreamMode, int64_t(pick(2))});
+      s.push_back({SettingKey::GridWidth, g[0]});
+      s.push_back({SettingKey::GridHeight, g[1]});
+      break;
+    }
+    case 6:
+      s.push_back({SettingKey::Subsample, pick(2) == 0});
       break;
     default:
       s.push_back({SettingKey::Refinement, pick(2) == 0});
