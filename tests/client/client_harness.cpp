@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,7 +11,27 @@
 #include <limits>
 #include <stdexcept>
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PAPRSEK_LEAK_CHECKED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define PAPRSEK_LEAK_CHECKED 1
+#endif
+
+namespace {
+std::atomic<bool> glDriverInProcess{false};
+}  // namespace
+
+#ifdef PAPRSEK_LEAK_CHECKED
+// LeakSanitizer asks this at exit (its documented hook).
+extern "C" int __lsan_is_turned_off() { return glDriverInProcess ? 1 : 0; }
+#endif
+
 namespace paprsek::test {
+
+void expectGlDriverInProcess() { glDriverInProcess = true; }
 
 VirtualDisplay::VirtualDisplay()
     : xvfb_("/usr/bin/Xvfb",

@@ -23,6 +23,13 @@ class VirtualDisplay {
   std::string display_;
 };
 
+/// Call before a test opens an OpenGL context in its own process. Mesa's
+/// driver is unloaded at exit and leaves allocations LeakSanitizer cannot
+/// attribute to any module, so such a process skips the leak check at
+/// exit; every other sanitizer check, and the leak check of the tests that
+/// open no window, stay.
+void expectGlDriverInProcess();
+
 /// paprsek-server on `port` (0: any free one) with the shipped scenes.
 class TestServer {
  public:

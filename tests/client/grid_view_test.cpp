@@ -77,6 +77,7 @@ class GridView : public ::testing::Test {
  protected:
   /// A window of `w x h` with the view in its context.
   void open(int w, int h) {
+    expectGlDriverInProcess();
     window_ = std::make_unique<client::Window>(w, h, false, false, "grid view test");
     view_ = std::make_unique<GridFrameView>();
   }
