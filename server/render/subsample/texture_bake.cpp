@@ -1,7 +1,6 @@
 #include "render/subsample/texture_bake.h"
 
-#include <tbb/parallel_for.h>
-
+#include "render/core/thread_pool.h"
 #include "render/subsample/texture_table.h"
 
 namespace paprsek {
@@ -17,9 +16,10 @@ grid::TextureBitmap bakeProcedural(const Texture& t, int side) {
   grid::TextureBitmap b{side, side, period > 0, period > 0 ? period : 1.0f,
                         std::vector<uint8_t>(size_t(side) * size_t(side) * 3)};
   // Texel (i, j), j from the bottom, is row side - 1 - j of the bitmap.
-  tbb::parallel_for(0, side, [&](int row) {
-    const float v = (float(side - 1 - row) + 0.5f) / float(side) * b.period;
-    uint8_t* out = &b.rgb[size_t(row) * size_t(side) * 3];
+  // The renderer's own pool type, so sanitizer builds get their back end.
+  makeThreadPool(0)->parallelFor(size_t(side), [&](size_t row) {
+    const float v = (float(side - 1 - int(row)) + 0.5f) / float(side) * b.period;
+    uint8_t* out = &b.rgb[row * size_t(side) * 3];
     for (int i = 0; i < side; ++i, out += 3)
       storeColor(out, t.sample({(float(i) + 0.5f) / float(side) * b.period, v}));
   });
