@@ -203,16 +203,14 @@ size_t decodeStructure(std::span<const uint8_t> bits, GridFrame& g, size_t maxCe
   return samples;
 }
 
-std::vector<Predictor> samplePredictors(const GridFrame& g) {
+std::optional<std::vector<Predictor>> canonicalPredictors(const GridFrame& g) {
+  Tree tree = treeOfCells(g);
   std::vector<Predictor> predictors;
-  treeOfCells(g).assignCorners(&predictors);
+  const size_t samples = tree.assignCorners(&predictors);
+  if (samples != g.samples.size() || tree.leaves() != g.cells) return std::nullopt;
   return predictors;
 }
 
-bool hasCanonicalOrder(const GridFrame& g) {
-  Tree tree = treeOfCells(g);
-  const size_t samples = tree.assignCorners();
-  return samples == g.samples.size() && tree.leaves() == g.cells;
-}
+bool hasCanonicalOrder(const GridFrame& g) { return canonicalPredictors(g).has_value(); }
 
 }  // namespace paprsek::grid

@@ -7,6 +7,7 @@
 // renderer creates its samples in this order; the decoder replays it.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -40,8 +41,10 @@ struct Predictor {
 size_t decodeStructure(std::span<const uint8_t> bits, GridFrame& grid, size_t maxCells,
                        std::vector<Predictor>* predictors = nullptr);
 
-/// Each sample's predictor; grid.cells must be valid and canonical.
-std::vector<Predictor> samplePredictors(const GridFrame& grid);
+/// Each sample's predictor, or nothing when grid.cells (which must be
+/// valid) do not name their corners in canonical order or grid does not
+/// have exactly the samples that order makes.
+std::optional<std::vector<Predictor>> canonicalPredictors(const GridFrame& grid);
 
 /// Whether grid.cells name their corners in canonical order and grid has
 /// exactly the samples that order makes.

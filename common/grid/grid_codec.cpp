@@ -151,14 +151,14 @@ std::vector<uint8_t> encodeGrid(const GridFrame& g) {
   w.u16(uint16_t(g.baseWidth)), w.u16(uint16_t(g.baseHeight)), w.u8(uint8_t(g.depth));
   w.u32(uint32_t(g.samples.size())), w.u32(uint32_t(g.cells.size()));
   w.u32(uint32_t(g.tracedPixels.size()));
-  if (!hasCanonicalOrder(g)) throw GridCodecError("grid: samples are not in canonical order");
+  const std::optional<std::vector<Predictor>> predictors = canonicalPredictors(g);
+  if (!predictors) throw GridCodecError("grid: samples are not in canonical order");
   const std::vector<uint8_t> structure = encodeStructure(g);
   w.u32(uint32_t(structure.size()));
   w.bytes(structure);
-  const std::vector<Predictor> predictors = samplePredictors(g);
   std::vector<bool> all(g.samples.size(), true), textured(g.samples.size());
   for (size_t i = 0; i < g.samples.size(); ++i) textured[i] = g.samples[i].texture >= 0;
-  const SamplePrediction everyOne(predictors, all), texturedOnly(predictors, textured);
+  const SamplePrediction everyOne(*predictors, all), texturedOnly(*predictors, textured);
   writeColors(w, everyOne, g.samples, &Sample::color);
   std::vector<uint8_t> flags((g.samples.size() + 7) / 8, 0);
   for (size_t i = 0; i < g.samples.size(); ++i)

@@ -1,6 +1,8 @@
 // FastScene's packet queries: unbounded primitives against the whole
 // packet, then one shared walk of each acceleration structure.
 
+#include <array>
+
 #include "render/accel/bvh_traverse.h"
 #include "render/accel/wide_traverse.h"
 #include "render/fast/fast_scene_impl.h"
@@ -32,17 +34,22 @@ vmask<N> acrossPlane(const RayPacket<N>& r, const fast::Primitive& plane, Vec3 l
   return side == side;  // the light is on the plane: every lane may cross
 }
 
+/// 0, 1, ... kTestWholeLimit - 1: the slots of a part tested whole.
+constexpr std::array<uint32_t, fast::kTestWholeLimit> kFirstIndices = [] {
+  std::array<uint32_t, fast::kTestWholeLimit> a{};
+  for (uint32_t i = 0; i < a.size(); ++i) a[i] = i;
+  return a;
+}();
+
 /// Runs `leaf(slots, reach)` over the leaves the active lanes reach: all
 /// primitives at once in a part tested whole, else the wide BVH when the
 /// lanes' directions agree in sign (primary and shadow packets), else the
 /// binary one. The KD-tree has no packet walk: its
 /// lanes go one by one.
-constexpr uint32_t kFirstIndices[fast::kTestWholeLimit] = {0, 1, 2, 3, 4, 5, 6, 7};
-
 template <int N, class LeafFn>
 void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
   if (part.testWhole) {
-    if (!part.bounded.empty()) leaf(std::span(kFirstIndices, part.bounded.size()), active);
+    if (!part.bounded.empty()) leaf(std::span(kFirstIndices.data(), part.bounded.size()), active);
     return;
   }
   const SlabPacket<N> p = slabPacket(r, active);

@@ -19,7 +19,7 @@ const std::filesystem::path kVectors =
 
 TEST(GridCodec, PredictorsNameOnlyEarlierSamples) {
   const GridFrame g = loadGridFiles(kVectors / "textured").grid;
-  const std::vector<Predictor> predictors = samplePredictors(g);
+  const std::vector<Predictor> predictors = canonicalPredictors(g).value();
   ASSERT_EQ(predictors.size(), g.samples.size());
   EXPECT_EQ(predictors[0].kind, Predictor::None);
   constexpr int kParents[] = {0, 1, 3, 2, 4};
