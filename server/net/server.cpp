@@ -39,6 +39,7 @@ Server::Server(const ServerOptions& options, SceneCatalog catalog)
       pool_(makeThreadPool(options.threads)),
       encoder_(2),
       scheduler_(*pool_, encoder_),
+      registry_(options.maxClients),
       authLimiter_(options.authFailures, options.authWindow),
       context_{catalog_,
                scheduler_,
@@ -82,7 +83,7 @@ asio::awaitable<void> Server::acceptLoop() {
     socket.set_option(tcp::no_delay(true), ec);
     if (options_.sendBuffer > 0)
       socket.set_option(asio::socket_base::send_buffer_size(options_.sendBuffer), ec);
-    bool full = registry_.count().load() >= options_.maxClients;
+    bool full = !registry_.acceptsConnection();
     auto session = std::make_shared<Session>(std::move(socket), context_, full);
     registry_.add(session);
     session->start();
@@ -103,7 +104,7 @@ void Server::beginStop() {
 }
 
 void Server::waitForSessions(Clock::time_point deadline) {
-  if (registry_.count().load() == 0 || Clock::now() >= deadline) {
+  if (registry_.open().load() == 0 || Clock::now() >= deadline) {
     io_.stop();
     return;
   }

@@ -17,6 +17,11 @@ tcp::endpoint remoteEndpoint(const tcp::socket& socket) {
   return ec ? tcp::endpoint() : endpoint;
 }
 
+ProtocolError serverFull() {
+  return ProtocolError(ErrorCode::ServerFull, 0,
+                       "server full: no more clients accepted (--max-clients)");
+}
+
 std::string ms(std::chrono::milliseconds t) { return std::to_string(t.count()) + " ms"; }
 
 }  // namespace
@@ -25,7 +30,7 @@ Session::Session(tcp::socket socket, ServerContext& context, bool full)
     : socket_(std::move(socket)),
       strand_(socket_.get_executor()),
       context_(context),
-      stream_(context.catalog, context.registry.count(), context.catalog.initialIndex(),
+      stream_(context.catalog, context.registry.admitted(), context.catalog.initialIndex(),
               Clock::now()),
       deadline_(strand_),
       writeDeadline_(strand_),
@@ -53,9 +58,7 @@ void Session::shutdown() {
 
 asio::awaitable<void> Session::run() {
   try {
-    if (full_)
-      throw ProtocolError(ErrorCode::ServerFull, 0,
-                          "server full: no more clients accepted (--max-clients)");
+    if (full_) throw serverFull();
     co_await handshake();
     for (;;) {
       proto::ClientMessage message = co_await readMessage(true);
@@ -95,6 +98,7 @@ asio::awaitable<void> Session::handshake() {
                             " not supported; this server speaks version " +
                             std::to_string(proto::kProtocolVersion));
   clientCapabilities_ = hello->capabilities;
+  if (!context_.registry.admit(this)) throw serverFull();
   if (context_.token) co_await authenticate();
   welcomed_ = true;
   armDeadline(context_.limits.idle, "no message for " + ms(context_.limits.idle) +

@@ -87,6 +87,7 @@ void Session::beginClose() {
   closing_ = true;
   stream_.close();
   context_.scheduler.remove(this);
+  context_.registry.release(this);
   deadline_.cancel();
   closeAfter(kCloseDeadline);
   if (!writing_) finishWrites();

@@ -119,16 +119,25 @@ TEST(Handshake, MaxClients) {
   first->bye();
   EXPECT_TRUE(first->connection().waitForClose(Millis(3000)));
   first.reset();
-  // Sessions leave the count once closed; the rejected one lingers briefly.
-  std::optional<ProbeClient> third;
-  for (int attempt = 0; attempt < 40 && !third; ++attempt) {
+  // A closed session leaves the count at once; the refused one never took a slot.
+  EXPECT_NO_THROW(ProbeClient third(clientOptions(server)));
+}
+
+TEST(Handshake, ADroppedClientsSlotIsFreeForItsNextConnection) {
+  // A client that vanishes mid-stream and reconnects at once must get in:
+  // its Hello comes after its old connection's Bye or close.
+  ServerProcess server({"--max-clients", "1"});
+  for (int i = 0; i < 20; ++i) {
     try {
-      third.emplace(clientOptions(server));
-    } catch (const probe::ServerError&) {
-      std::this_thread::sleep_for(Millis(100));
+      ProbeClient client(clientOptions(server));
+      client.sendSettings(quietSettings());
+      client.sendCamera(shiftedCamera(client, client.welcome().currentScene, 0.01f * float(i)));
+      ASSERT_TRUE(client.nextFrame(Millis(5000))) << "connection " << i;
+      if (i % 2) client.bye();  // else the destructor just closes the socket
+    } catch (const probe::ServerError& e) {
+      ADD_FAILURE() << "connection " << i << " refused: " << e.what();
     }
   }
-  EXPECT_TRUE(third);
 }
 
 TEST(Handshake, PingPong) {
