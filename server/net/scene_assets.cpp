@@ -44,11 +44,46 @@ std::vector<uint8_t> sceneAssetMessages(std::span<const grid::TextureBitmap> bit
   return out;
 }
 
-SharedBytes SceneAssets::get(const Scene& scene, uint16_t sceneIndex) {
-  std::lock_guard lock(mutex_);
-  if (!messages_)
-    messages_ = std::make_shared<const std::vector<uint8_t>>(
+SceneAssets::~SceneAssets() {
+  if (builder_.joinable()) builder_.join();
+}
+
+void SceneAssets::build(const Scene& scene, uint16_t sceneIndex,
+                        std::unique_lock<std::mutex>& lock) {
+  building_ = true;
+  lock.unlock();
+  SharedBytes messages;
+  std::exception_ptr error;
+  try {
+    messages = std::make_shared<const std::vector<uint8_t>>(
         sceneAssetMessages(sceneTextureBitmaps(scene), sceneIndex));
+  } catch (...) {
+    error = std::current_exception();
+  }
+  lock.lock();
+  messages_ = std::move(messages);
+  error_ = error;
+  building_ = false;
+  built_.notify_all();
+}
+
+bool SceneAssets::ready(const std::shared_ptr<const Scene>& scene, uint16_t sceneIndex) {
+  std::unique_lock lock(mutex_);
+  if (messages_ || error_) return true;
+  if (building_) return false;
+  building_ = true;
+  builder_ = std::thread([this, scene, sceneIndex] {
+    std::unique_lock builderLock(mutex_);
+    build(*scene, sceneIndex, builderLock);
+  });
+  return false;
+}
+
+SharedBytes SceneAssets::get(const Scene& scene, uint16_t sceneIndex) {
+  std::unique_lock lock(mutex_);
+  built_.wait(lock, [&] { return !building_; });
+  if (!messages_ && !error_) build(scene, sceneIndex, lock);
+  if (error_) std::rethrow_exception(error_);
   return messages_;
 }
 

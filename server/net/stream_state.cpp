@@ -11,6 +11,9 @@ namespace paprsek::net {
 
 using proto::FrameKind;
 
+// How often a grid client waiting for its scene's assets to be built asks again.
+constexpr auto kAssetPoll = std::chrono::milliseconds(20);
+
 StreamState::StreamState(const SceneCatalog& catalog, const std::atomic<int>& clients, size_t scene,
                          Clock::time_point now)
     : catalog_(catalog), clients_(clients), scene_(scene), clock_(now), lastChange_(now) {}
@@ -98,7 +101,20 @@ std::optional<RenderJob> StreamState::takeJob(Clock::time_point now, Clock::time
   if (free == busy_.end()) return std::nullopt;
   std::optional<FrameKind> kind = dueKind(now, wakeAt);
   if (!kind) return std::nullopt;
+  if (isGridJob(*kind) && !gridAssetsReady()) {
+    wakeAt = std::min(wakeAt, now + kAssetPoll);
+    return std::nullopt;
+  }
   return makeJob(*kind, int(free - busy_.begin()), now);
+}
+
+bool StreamState::isGridJob(FrameKind kind) const {
+  return kind == FrameKind::Draft && settings_.streamMode == proto::StreamMode::Grid;
+}
+
+bool StreamState::gridAssetsReady() const {
+  const CatalogScene& entry = catalog_.at(scene_);
+  return entry.assets->ready(entry.scene, uint16_t(scene_));
 }
 
 RenderJob StreamState::makeJob(FrameKind kind, int buffer, Clock::time_point now) {
@@ -122,7 +138,7 @@ RenderJob StreamState::makeJob(FrameKind kind, int buffer, Clock::time_point now
               0,
               0};
   job.jpegQuality = refinedJpegQuality(settings_.jpegQuality, kind);
-  job.grid = kind == FrameKind::Draft && settings_.streamMode == proto::StreamMode::Grid;
+  job.grid = isGridJob(kind);
   job.changeVersion = changeVersion_;
   job.configVersion = configVersion_;
   job.renderer = renderer_.get();

@@ -61,6 +61,10 @@ class StreamState {
   bool animating() const;
   std::optional<proto::FrameKind> dueKind(Clock::time_point now, Clock::time_point& wakeAt) const;
   RenderJob makeJob(proto::FrameKind kind, int buffer, Clock::time_point now);
+  /// Grid mode sends drafts as grids; refinements stay images.
+  bool isGridJob(proto::FrameKind kind) const;
+  /// Whether the scene's grid assets are built; starts building them if not.
+  bool gridAssetsReady() const;
   std::vector<uint8_t> statsMessage(const RenderJob& job, size_t frameBytes,
                                     size_t assetBytes) const;
 

@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "net/scene_assets.h"
 #include "probe/asset_assembler.h"
 #include "protocol/codec.h"
+#include "render/scene/scene_loader.h"
 
 namespace paprsek::test {
 namespace {
@@ -57,6 +61,32 @@ TEST(SceneAssets, RoundTripThroughTheAssembler) {
   EXPECT_FALSE(a.textures(0));
   feed(a, bytes);
   EXPECT_EQ(a.deliveries(3), 2);
+}
+
+TEST(SceneAssets, ReadyBuildsOnAThreadOfItsOwn) {
+  // Baking the textured scene's procedural textures takes long; ready()
+  // must return at once while a thread of the assets' own does it.
+  auto scene = std::make_shared<const Scene>(
+      loadScene(std::filesystem::path(PAPRSEK_SOURCE_DIR) / "scenes" / "textured.json"));
+  net::SceneAssets assets;
+  auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(assets.ready(scene, 2));
+  EXPECT_FALSE(assets.ready(scene, 2));  // still building: no second build
+  auto returned = std::chrono::steady_clock::now() - start;
+  int polls = 0;
+  while (!assets.ready(scene, 2) && polls < 12000) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ++polls;
+  }
+  auto built = std::chrono::steady_clock::now() - start;
+  ASSERT_TRUE(assets.ready(scene, 2)) << "not built within a minute";
+  EXPECT_LT(returned * 4, built) << "ready() waited for the build";
+  auto bytes = assets.get(*scene, 2);
+  AssetAssembler a;
+  feed(a, *bytes);
+  ASSERT_TRUE(a.textures(2));
+  EXPECT_FALSE(a.textures(2)->bitmaps().empty());
+  EXPECT_EQ(assets.get(*scene, 2), bytes);  // built once, then shared
 }
 
 TEST(SceneAssets, NoTexturesNoMessages) { EXPECT_TRUE(net::sceneAssetMessages({}, 0).empty()); }
