@@ -98,7 +98,7 @@ asio::awaitable<void> Session::handshake() {
                             " not supported; this server speaks version " +
                             std::to_string(proto::kProtocolVersion));
   clientCapabilities_ = hello->capabilities;
-  if (!context_.registry.admit(this)) throw serverFull();
+  co_await admit();
   if (context_.token) co_await authenticate();
   welcomed_ = true;
   armDeadline(context_.limits.idle, "no message for " + ms(context_.limits.idle) +
@@ -106,6 +106,22 @@ asio::awaitable<void> Session::handshake() {
   spdlog::info("{}: welcome '{}'", peer_, hello->clientName);
   send(context_.welcome);
   context_.scheduler.add(shared_from_this());
+}
+
+asio::awaitable<void> Session::admit() {
+  // A client that drops a connection and at once opens the next can have
+  // its new Hello seen before its old socket's close (the two travel apart
+  // through the kernel): a short grace lets that slot come free first.
+  constexpr auto kGrace = std::chrono::milliseconds(250);
+  constexpr auto kRetry = std::chrono::milliseconds(10);
+  asio::steady_timer retry(strand_);
+  for (auto waited = std::chrono::milliseconds(0);; waited += kRetry) {
+    if (closing_) throw Closing{};  // timed out or shut down meanwhile
+    if (context_.registry.admit(this)) co_return;
+    if (waited >= kGrace) throw serverFull();
+    retry.expires_after(kRetry);
+    co_await retry.async_wait(asio::use_awaitable);
+  }
 }
 
 asio::awaitable<void> Session::authenticate() {

@@ -51,6 +51,8 @@ class Session final : public StreamClient, public std::enable_shared_from_this<S
   asio::awaitable<void> run();
   asio::awaitable<void> handshake();
   asio::awaitable<void> authenticate();
+  /// Takes a --max-clients slot, waiting a moment for one to free up.
+  asio::awaitable<void> admit();
   /// One whole message. After the handshake (`timed`), the message deadline
   /// runs from its first byte and the idle deadline from its last.
   asio::awaitable<proto::ClientMessage> readMessage(bool timed);
