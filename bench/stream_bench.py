@@ -32,10 +32,10 @@ def free_port():
 
 
 @contextmanager
-def server(build, threads):
+def server(build, threads, extra=()):
     port = free_port()
     proc = subprocess.Popen([os.path.join(build, "server", "paprsek-server"), "--port", str(port),
-                             "--threads", str(threads), "--log-level", "warn"],
+                             "--threads", str(threads), "--log-level", "warn", *extra],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 10
@@ -107,20 +107,21 @@ def bytes_by_scene(args):
 
 
 def sharing(args):
-    """Aggregate delivered pixel rate of four probes against one alone."""
-    width, height = 640, 480
-    size = f"{width}x{height}"
-    out = {"scene": "mirrors", "size": size}
-    with server(args.build, args.threads) as port:
-        alone = run_probes([probe_command(args.build, port, "mirrors", size, "jpeg",
-                                          seconds=args.seconds, rate=args.rate)])[0]
-    with server(args.build, args.threads) as port:
-        four = run_probes([probe_command(args.build, port, "mirrors", size, "jpeg",
+    """Aggregate delivered pixel rate of four probes against one alone, with
+    frames of different clients rendered concurrently (the default) and one
+    at a time (--frames-at-once 1)."""
+    size = "640x480"
+    command = lambda port: probe_command(args.build, port, "mirrors", size, "jpeg",
                                          seconds=args.seconds, rate=args.rate)
-                           for _ in range(4)])
-    out["one_fps"] = alone["fps"]
-    out["four_fps"] = [r["fps"] for r in four]
-    out["ratio"] = sum(out["four_fps"]) / alone["fps"] if alone["fps"] else 0
+    with server(args.build, args.threads) as port:
+        alone = run_probes([command(port)])[0]
+    out = {"scene": "mirrors", "size": size, "one_fps": alone["fps"]}
+    for key, extra in (("four_fps", ()), ("four_fps_one_at_a_time", ("--frames-at-once", "1"))):
+        with server(args.build, args.threads, extra) as port:
+            out[key] = [r["fps"] for r in run_probes([command(port) for _ in range(4)])]
+    total = lambda key: sum(out[key]) / alone["fps"] if alone["fps"] else 0
+    out["ratio"] = total("four_fps")
+    out["ratio_one_at_a_time"] = total("four_fps_one_at_a_time")
     return out
 
 
@@ -132,7 +133,7 @@ def summary(result):
         f"{one['encode_ms']['mean']:.2f} ms p95 {one['encode_ms']['p95']:.2f} ms",
         f"4 clients 640x480: one {share['one_fps']:.1f} frames/s; four "
         + ", ".join(f"{f:.1f}" for f in share["four_fps"])
-        + f" = {share['ratio']:.2f}x"]
+        + f" = {share['ratio']:.2f}x (one frame at a time: {share['ratio_one_at_a_time']:.2f}x)"]
     for row in result["bytes"]:
         lines.append(f"bytes/frame {row['scene']}: jpeg {row['jpeg']:.0f}, grid {row['grid']:.0f} "
                      f"({row['grid'] / row['jpeg']:.2f}x), assets {row['asset_bytes']}")

@@ -28,7 +28,9 @@ def stream_section(stream):
          _verdict(encode["mean"] <= 4)],
         ["4 clients at 640x480: aggregate at least 0.9x one alone",
          f"one {share['one_fps']:.1f} frames/s; four "
-         + " + ".join(f"{f:.1f}" for f in share["four_fps"]) + f" = {share['ratio']:.2f}x",
+         + " + ".join(f"{f:.1f}" for f in share["four_fps"]) + f" = {share['ratio']:.2f}x "
+         f"(rendering one frame at a time, `--frames-at-once 1`: "
+         f"{share['ratio_one_at_a_time']:.2f}x)",
          _verdict(share["ratio"] >= 0.9)],
     ]
     rows = [[r["scene"], f"{r['jpeg']:,.0f}", f"{r['grid']:,.0f}", f"{r['grid'] / r['jpeg']:.2f}x",

@@ -114,6 +114,10 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.server.threads, "Render threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
+  app.add_option("--frames-at-once", o.server.framesAtOnce,
+                 "Frames of different clients rendered concurrently (0: one per render thread)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
   app.add_option("--token", o.token, "Shared secret clients must prove they know")
       ->envname("PAPRSEK_TOKEN");
   app.add_flag("--insecure", o.insecure, "Allow a non-loopback --bind without --token");

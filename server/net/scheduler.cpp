@@ -4,8 +4,10 @@
 
 namespace paprsek::net {
 
-Scheduler::Scheduler(ThreadPool& pool, EncoderStage& encoder)
-    : pool_(pool), encoder_(encoder), thread_([this] { run(); }) {}
+Scheduler::Scheduler(ThreadPool& pool, EncoderStage& encoder, int framesAtOnce)
+    : pool_(pool), encoder_(encoder) {
+  for (int i = 0; i < std::max(1, framesAtOnce); ++i) threads_.emplace_back([this] { run(); });
+}
 
 Scheduler::~Scheduler() { stop(); }
 
@@ -40,7 +42,8 @@ void Scheduler::stop() {
     stopping_ = true;
   }
   wake_.notify_all();
-  if (thread_.joinable()) thread_.join();
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
 }
 
 std::shared_ptr<StreamClient> Scheduler::pick(std::optional<RenderJob>& job,

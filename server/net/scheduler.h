@@ -1,8 +1,10 @@
 #pragma once
-// Shares the render threads between clients: renders one frame at a time
-// on the whole pool, choosing round-robin among the clients that have a
-// credit and something new to show, then hands the frame to the encoder
-// stage and moves on.
+// Shares the render threads between clients: picks round-robin among the
+// clients that have a credit and something new to show, renders the frame
+// on the whole pool, then hands it to the encoder stage and moves on.
+// Frames of different clients may be rendered at once (at most one per
+// client): a frame's serial steps (set-up, the subsampler's levels) then
+// leave no core idle, since another frame's tiles fill it.
 
 #include <condition_variable>
 #include <memory>
@@ -18,7 +20,8 @@ namespace paprsek::net {
 
 class Scheduler {
  public:
-  Scheduler(ThreadPool& pool, EncoderStage& encoder);
+  /// `framesAtOnce`: frames rendered concurrently, each on the shared pool.
+  Scheduler(ThreadPool& pool, EncoderStage& encoder, int framesAtOnce);
   ~Scheduler();
   Scheduler(const Scheduler&) = delete;
   Scheduler& operator=(const Scheduler&) = delete;
@@ -28,8 +31,8 @@ class Scheduler {
   void remove(const StreamClient* client);
   /// Something changed for some client (input, an ack, a finished encode).
   void notify();
-  /// Returns after the frame being rendered (cancelled by its client's
-  /// close) is done; no frame starts after.
+  /// Returns after the frames being rendered (cancelled by their clients'
+  /// close) are done; no frame starts after.
   void stop();
 
  private:
@@ -46,7 +49,7 @@ class Scheduler {
   size_t next_ = 0;          // round-robin position
   uint64_t generation_ = 0;  // bumped by notify(), so no wake-up is lost
   bool stopping_ = false;
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace paprsek::net
