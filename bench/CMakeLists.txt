@@ -7,7 +7,8 @@ add_executable(paprsek-bench
   main.cpp cli.cpp context.cpp report.cpp timing.cpp machine.cpp
   rays.cpp mesh_gen.cpp scene_gen.cpp
   tracer_mode.cpp ray_bench.cpp paprsek_tracers.cpp frame_runner.cpp
-  sections/mesh.cpp sections/scenes.cpp sections/techniques.cpp sections/lights.cpp
+  sections/mesh.cpp sections/scenes.cpp sections/techniques.cpp sections/techniques_primary.cpp
+  sections/lights.cpp
   sections/accel.cpp sections/objects.cpp sections/subsample.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 target_include_directories(paprsek-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -69,7 +69,8 @@ std::vector<T> positiveList(const std::string& flag, const std::string& text) {
 
 /// The raw text of the list-valued flags, turned into options after parsing.
 struct ListFlags {
-  std::string sections, threads, camera, light, meshSize, scenes, sceneSizes, lights, objects;
+  std::string sections, threads, camera, light, meshSize, scenes, sceneSizes, lights, objects,
+      variants;
 };
 
 void applyLists(const ListFlags& f, BenchOptions& o) {
@@ -94,6 +95,7 @@ void applyLists(const ListFlags& f, BenchOptions& o) {
   }
   if (!f.lights.empty()) o.lightCounts = positiveList<int>("--lights", f.lights);
   if (!f.objects.empty()) o.objectCounts = positiveList<size_t>("--objects", f.objects);
+  o.variants = splitList(f.variants);
 }
 
 /// --full: the run docs/BENCHMARKS.md is made from, unless a flag says otherwise.
@@ -153,6 +155,9 @@ void addFlags(CLI::App& app, Invocation& inv, ListFlags& f) {
   app.add_option("--lights", f.lights, "lights: light counts (default 1,2,4,8; --full 1..8)");
   app.add_option("--objects", f.objects,
                  "objects: sphere counts (default 1000,10000,100000; --full to 1000000)");
+  app.add_option("--variants", f.variants,
+                 "Renderer sections: only these variants, comma-separated labels (the first "
+                 "variant, the base of the comparison, always runs)");
 }
 
 }  // namespace

@@ -118,9 +118,25 @@ Json frameRecord(const FrameCase& c, const FrameResult& r) {
   return record;
 }
 
+namespace {
+
+/// The variants --variants names, and the first one, the base.
+std::vector<Variant> chosenVariants(const BenchOptions& o, const std::vector<Variant>& variants) {
+  if (o.variants.empty()) return variants;
+  std::vector<Variant> chosen;
+  for (size_t i = 0; i < variants.size(); ++i)
+    if (i == 0 ||
+        std::find(o.variants.begin(), o.variants.end(), variants[i].label) != o.variants.end())
+      chosen.push_back(variants[i]);
+  return chosen;
+}
+
+}  // namespace
+
 std::vector<std::vector<FrameResult>> runCases(Context& ctx, const std::string& section,
                                                Table& table, const std::vector<FrameCase>& cases,
-                                               const std::vector<Variant>& variants) {
+                                               const std::vector<Variant>& offered) {
+  const std::vector<Variant> variants = chosenVariants(ctx.options(), offered);
   std::vector<std::vector<FrameResult>> all;
   for (const FrameCase& c : cases) {
     std::cout << section << ": " << c.label << " " << sizeText(c.size) << ", " << c.threads

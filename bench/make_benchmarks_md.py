@@ -257,6 +257,25 @@ def speedup_table(recs):
     return table(["case", "size", "threads", "variant", "median ms", "time vs first variant"], rows) + "\n"
 
 
+def primary_section(report):
+    """The techniques section's primary rays alone (techniques_primary.cpp)."""
+    recs = records(report, "techniques_primary")
+    if not recs:
+        return ""
+    base = {}
+    rows = []
+    for r in recs:
+        key = (r["case"], r["width"], r["height"])
+        base.setdefault(key, r["median_ms"])
+        rows.append([r["case"], f'{r["width"]}x{r["height"]}', r["variant"], num(r["median_ms"]),
+                     num(r["mrays"]), ratio(r["median_ms"], base[key])])
+    return ("### Primary rays alone\n\n"
+            "The per-frame techniques of primary rays (precompute, eye at the origin, "
+            "screen-space bounds) on FastScene's primary packet query over the whole image, one "
+            "thread, 16 lanes; each run also prepares the frame's terms, as a moving camera must.\n\n"
+            + table(["case", "size", "variant", "ms", "Mrays/s", "time vs all on"], rows) + "\n")
+
+
 def lights_plot(recs, plots):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for v in OrderedDict.fromkeys(r["variant"] for r in recs):
@@ -380,6 +399,7 @@ def page(report, plots, remark, stream=None):
         frames_section(report, plots, "techniques", "Techniques one at a time",
                        "Each thesis scene with every technique on, then with one changed.",
                        lambda r, p: speedup_table(r) + variant_bars(r, p, "techniques_fps.png", "Techniques")),
+        primary_section(report),
         frames_section(report, plots, "lights", "Number of lights",
                        "Scene 2's room with 1 to 8 lights on a ring under the ceiling (the "
                        "original lights' total intensity shared out).", lights_plot),

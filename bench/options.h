@@ -39,6 +39,7 @@ struct BenchOptions {
   std::vector<Size> sceneSizes{{640, 480}, {1280, 720}};
   std::vector<int> lightCounts{1, 2, 4, 8};
   std::vector<size_t> objectCounts{1000, 10000, 100000};
+  std::vector<std::string> variants;  // renderer sections: only these (and the first); empty: all
 };
 
 }  // namespace paprsek::bench

@@ -51,7 +51,7 @@ set_source_files_properties(render/texture/procedural.cpp apps/texgen_main.cpp
 # shading and tracing files raise its inlining limits so it stays inline.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(render/fast/packet_shader.cpp render/fast/fast_tracer.cpp
-    render/fast/fast_scene_packet.cpp
+    render/fast/fast_scene_packet.cpp render/fast/fast_scene_primary_packet.cpp
     PROPERTIES COMPILE_OPTIONS "--param=max-inline-insns-auto=200;--param=inline-unit-growth=400;--param=large-function-growth=400")
 endif()
 

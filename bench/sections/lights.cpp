@@ -13,16 +13,14 @@ namespace {
 
 constexpr const char* kSection = "lights";
 
-// ---------------------------------------------------------------------------
-// SETTINGS PLUG-IN (lights): with and without the shadow techniques. The
-// shadow cache is a setting now; when shadow volumes become one, switch
-// them off in "no shadow techniques" too, e.g. s.<shadow volumes> = false.
-// "shadow rays off" (an existing setting) is the floor: no shadow work at all.
-// ---------------------------------------------------------------------------
+// With and without the shadow techniques (the shadow cache is off by
+// default, so "no shadow techniques" is the default without shadow
+// volumes). "shadow rays off" is the floor: no shadow work at all.
 std::vector<Variant> lightVariants() {
-  return {{"default", nullptr},
-          {"no shadow techniques", [](RenderSettings& s) { s.shadowCache = false; }},
-          {"shadow rays off", [](RenderSettings& s) { s.shadows = false; }}};
+  return {
+      {"default", nullptr},
+      {"no shadow techniques", [](RenderSettings& s) { s.shadowCache = s.shadowVolumes = false; }},
+      {"shadow rays off", [](RenderSettings& s) { s.shadows = false; }}};
 }
 
 }  // namespace

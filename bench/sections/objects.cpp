@@ -26,8 +26,13 @@ constexpr float kShadowEpsilon = 1e-4f;
 // SETTINGS PLUG-IN (objects): renderer variants at every object count, e.g.
 //   {"KD-tree", [](RenderSettings& s) { s.accel = AccelKind::KdTree; }},
 // (left out by default: the KD-tree build at 1M objects dominates the run).
+// Screen-space bounds against the BVH alone: where the tile lists stop
+// paying, FastScene keeps the BVH (its kListedLimit).
 // ---------------------------------------------------------------------------
-std::vector<Variant> objectVariants() { return {{"default", nullptr}}; }
+std::vector<Variant> objectVariants() {
+  return {{"default", nullptr},
+          {"no screen bounds", [](RenderSettings& s) { s.screenBounds = false; }}};
+}
 
 struct CountResult {
   double buildMs = 0;

@@ -17,6 +17,7 @@ struct Section {
 void runMeshSection(Context& ctx);        // mesh.cpp
 void runScenesSection(Context& ctx);      // scenes.cpp
 void runTechniquesSection(Context& ctx);  // techniques.cpp
+void runPrimaryRaysTable(Context& ctx);   // techniques_primary.cpp, part of "techniques"
 void runLightsSection(Context& ctx);      // lights.cpp
 void runAccelSection(Context& ctx);       // accel.cpp
 void runObjectsSection(Context& ctx);     // objects.cpp

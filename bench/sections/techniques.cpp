@@ -1,6 +1,7 @@
 // Section "techniques": each technique of thesis 3.1 on and off, one at a
 // time, on each thesis scene (1: spheres, 2: mirrors, 3: textured), every
-// pixel traced, at the largest thread count.
+// pixel traced, at the largest thread count; then the primary-ray
+// techniques on primary rays alone (techniques_primary.cpp).
 
 #include <iostream>
 
@@ -14,17 +15,18 @@ namespace {
 constexpr const char* kSection = "techniques";
 const char* const kThesisScenes[] = {"spheres", "mirrors", "textured"};
 
-// ---------------------------------------------------------------------------
-// SETTINGS PLUG-IN (techniques): one variant per technique switched off or
-// changed, the rest left at their defaults. The switches RenderSettings has
-// now are below; when it gains the others, add them here, e.g.
-//   {"no shadow volumes",       [](RenderSettings& s) { /* s.<shadow volumes> = false; */ }},
-//   {"no screen-space bounds",  ...}, {"no per-frame precompute", ...},
-// ---------------------------------------------------------------------------
+// One variant per technique switched off (or, for the shadow cache, which
+// is off by default, on) or changed, the rest left at their defaults.
 std::vector<Variant> techniqueVariants() {
   return {
       {"all on (default)", nullptr},
-      {"no shadow cache", [](RenderSettings& s) { s.shadowCache = false; }},
+      {"no precompute", [](RenderSettings& s) { s.precompute = false; }},
+      {"no eye at origin", [](RenderSettings& s) { s.eyeAtOrigin = false; }},
+      {"no screen bounds", [](RenderSettings& s) { s.screenBounds = false; }},
+      {"none of these three",
+       [](RenderSettings& s) { s.precompute = s.eyeAtOrigin = s.screenBounds = false; }},
+      {"shadow cache on", [](RenderSettings& s) { s.shadowCache = true; }},
+      {"no shadow volumes", [](RenderSettings& s) { s.shadowVolumes = false; }},
       {"KD-tree", [](RenderSettings& s) { s.accel = AccelKind::KdTree; }},
       {"packets x8", [](RenderSettings& s) { s.packetWidth = 8; }},
       {"packets x4", [](RenderSettings& s) { s.packetWidth = 4; }},
@@ -46,6 +48,7 @@ void runTechniquesSection(Context& ctx) {
   Table table("techniques: each off in turn (median frame)", caseColumns());
   runCases(ctx, kSection, table, cases, techniqueVariants());
   table.print(std::cout);
+  runPrimaryRaysTable(ctx);
 }
 
 }  // namespace paprsek::bench

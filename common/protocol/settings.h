@@ -35,6 +35,9 @@ enum class SettingKey : uint16_t {
   PacketWidth = 0x0012,
   ShadowCache = 0x0013,
   ShadowVolumes = 0x0014,
+  Precompute = 0x0015,
+  EyeAtOrigin = 0x0016,
+  ScreenBounds = 0x0017,
   // renderer: adaptive subsampling (thesis 3.2.1)
   Subsample = 0x0020,
   GridWidth = 0x0021,
@@ -77,6 +80,9 @@ struct SessionSettings {
   int packetWidth = 16;
   bool shadowCache = false;
   bool shadowVolumes = true;
+  bool precompute = true;
+  bool eyeAtOrigin = true;
+  bool screenBounds = true;
 
   bool subsample = false;
   int gridWidth = 80;

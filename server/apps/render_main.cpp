@@ -40,6 +40,7 @@ struct Options {
   TracerKind tracer = TracerKind::Fast;
   AccelKind accel = AccelKind::Bvh;
   int packet = 16;
+  RenderSettings techniques;  // the on/off switches of thesis 3.1
   int scale = 1;
   // Adaptive subsampling (thesis 3.2.1): on when --grid is given.
   std::string grid;
@@ -141,6 +142,11 @@ int run(const Options& o) {
   s.tracer = o.tracer;
   s.accel = o.accel;
   s.packetWidth = o.packet;
+  s.shadowCache = o.techniques.shadowCache;
+  s.shadowVolumes = o.techniques.shadowVolumes;
+  s.precompute = o.techniques.precompute;
+  s.eyeAtOrigin = o.techniques.eyeAtOrigin;
+  s.screenBounds = o.techniques.screenBounds;
   s.scale = o.scale;
   s.subsample = o.subsample;
   if (!o.grid.empty()) {
@@ -166,6 +172,23 @@ int run(const Options& o) {
     std::cout << o.output << "\n";
   if (o.compareFull) compareWithFull(renderer, request, out, stats, *pool);
   return 0;
+}
+
+/// The fast tracer's techniques, each "--NAME on|off" (thesis 3.1).
+void addTechniqueOptions(CLI::App& app, Options& o) {
+  RenderSettings& t = o.techniques;
+  auto add = [&](const char* name, bool& field, const char* what) {
+    app.add_option(name, field, std::string(what) + ": on or off")
+        ->default_str(field ? "on" : "off");
+  };
+  add("--shadow-cache", t.shadowCache, "Test each light's last occluder first (3.1.5)");
+  add("--shadow-volumes", t.shadowVolumes,
+      "Skip occluders that cannot lie between light and point (3.1.5)");
+  add("--precompute", t.precompute, "Per-primitive constants once per frame, not per test (3.1.1)");
+  add("--eye-at-origin", t.eyeAtOrigin,
+      "Primary packets with the eye at the origin, origin terms per frame (3.1.2)");
+  add("--screen-bounds", t.screenBounds,
+      "Primary packets test only the objects projected onto their tile (3.1.4)");
 }
 
 void addSubsampleOptions(CLI::App& app, Options& o) {
@@ -237,6 +260,7 @@ int main(int argc, char** argv) {
   app.add_option("--packet", o.packet, "Rays per SIMD packet: 1 (single rays), 4, 8 or 16")
       ->check(CLI::IsMember({1, 4, 8, 16}))
       ->capture_default_str();
+  addTechniqueOptions(app, o);
   addSubsampleOptions(app, o);
   try {
     app.parse(argc, argv);

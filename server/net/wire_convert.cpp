@@ -51,6 +51,9 @@ RenderSettings toRenderSettings(const proto::SessionSettings& s, const Scene& sc
   r.packetWidth = s.packetWidth;
   r.shadowCache = s.shadowCache;
   r.shadowVolumes = s.shadowVolumes;
+  r.precompute = s.precompute;
+  r.eyeAtOrigin = s.eyeAtOrigin;
+  r.screenBounds = s.screenBounds;
   r.subsample = toSubsample(s);
   // Grid mode streams the adaptive grid: its drafts are always subsampled.
   if (s.streamMode == proto::StreamMode::Grid) r.subsample.enabled = true;

@@ -25,11 +25,32 @@ void Renderer::prepare(double time, const RenderSettings& settings) {
   bool moved = !world_ || (scene_->animated() && world_->time() != time);
   if (moved) world_.emplace(*scene_, time);
   if (settings.tracer != TracerKind::Fast) return;
-  FastOptions options{settings.accel};
-  if (fast_ && !moved && fast_->options().accel == options.accel) return;
+  FastOptions options{settings.accel, settings.precompute};
+  if (fast_ && !moved && fast_->options() == options) return;
   const FastScene* previous = fast_ ? &*fast_ : nullptr;
   FastScene next(*world_, options, previous);
   fast_.emplace(std::move(next));
+  ++fastBuilds_;
+}
+
+void Renderer::preparePrimary(const FrameRequest& traced) {
+  RenderSettings s = traced.settings;
+  const Camera& c = traced.camera;
+  if (s.tracer != TracerKind::Fast) return;
+  // The adaptive grid's samples come from no one tile: no tile lists.
+  s.screenBounds = s.screenBounds && !s.subsample.enabled;
+  const PrimaryKey key{.fastBuild = fastBuilds_,
+                       .eye = c.eye(),
+                       .forward = c.forward(),
+                       .up = c.up(),
+                       .tanHalfFov = c.tanHalfFov(),
+                       .width = s.width,
+                       .height = s.height,
+                       .eyeAtOrigin = s.eyeAtOrigin,
+                       .screenBounds = s.screenBounds};
+  if (primaryKey_ == key) return;
+  fast_->preparePrimary(c, s, primary_);
+  primaryKey_ = key;
 }
 
 FrameStats Renderer::render(const FrameRequest& request, FrameBuffers& out, ThreadPool& pool,
@@ -45,6 +66,7 @@ FrameStats Renderer::render(const FrameRequest& request, FrameBuffers& out, Thre
   traced.settings.height = (s.height + s.scale - 1) / s.scale;
   Image8& target = s.scale == 1 ? out.image : out.traced;
   target.resize(traced.settings.width, traced.settings.height);
+  preparePrimary(traced);
   stats.precomputeMs = millisecondsSince(start);
 
   auto traceStart = Clock::now();
@@ -71,7 +93,7 @@ void Renderer::renderTiles(const FrameRequest& request, Image8& image, ThreadPoo
   size_t tiles = tileCount(s.width, s.height);
   tileCounters_.assign(tiles, TraceCounters{});
   std::optional<FastTracer> fast;
-  if (s.tracer == TracerKind::Fast) fast.emplace(*fast_, world, request);
+  if (s.tracer == TracerKind::Fast) fast.emplace(*fast_, world, request, &primary_);
   pool.parallelFor(tiles, [&](size_t index) {
     if (cancel && cancel->cancelled()) return;
     TileRect r = tileRect(index, s.width, s.height);
@@ -94,8 +116,8 @@ void Renderer::renderSubsampled(const FrameRequest& request, Image8& image, grid
                                 ThreadPool& pool, const CancelToken* cancel, FrameStats& stats) {
   SubsampleStats& sub = stats.subsample.emplace();
   if (request.settings.tracer == TracerKind::Fast)
-    subsampler_.render(FastQueries{*fast_}, *world_, request, image, grid, pool, cancel, sub,
-                       stats.counters);
+    subsampler_.render(FastQueries{*fast_, &primary_}, *world_, request, image, grid, pool, cancel,
+                       sub, stats.counters);
   else
     subsampler_.render(*world_, *world_, request, image, grid, pool, cancel, sub, stats.counters);
 }

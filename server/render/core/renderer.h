@@ -13,6 +13,7 @@
 #include "render/core/tile.h"
 #include "render/core/world.h"
 #include "render/fast/fast_scene.h"
+#include "render/fast/primary_frame.h"
 #include "render/subsample/subsampler.h"
 
 namespace paprsek {
@@ -41,6 +42,8 @@ class Renderer {
   /// Brings the per-frame scene forms up to `time` (thesis 3.1.1: what is
   /// constant during a frame is prepared once, and again only when it changes).
   void prepare(double time, const RenderSettings& settings);
+  /// Brings the primary-ray terms up to the traced frame, when they change.
+  void preparePrimary(const FrameRequest& traced);
   void renderTiles(const FrameRequest& request, Image8& image, ThreadPool& pool,
                    const CancelToken* cancel, std::atomic<size_t>* tilesDone, FrameStats& stats);
   void renderSubsampled(const FrameRequest& request, Image8& image, grid::GridFrame& grid,
@@ -49,6 +52,18 @@ class Renderer {
   std::shared_ptr<const Scene> scene_;
   std::optional<World> world_;
   std::optional<FastScene> fast_;
+  uint64_t fastBuilds_ = 0;  // FastScenes made so far: names the current one
+  PrimaryFrame primary_;     // its memory reused from frame to frame
+  /// What primary_ was made for: the same again needs no new terms.
+  struct PrimaryKey {
+    uint64_t fastBuild;
+    Vec3 eye, forward, up;
+    float tanHalfFov;
+    int width, height;
+    bool eyeAtOrigin, screenBounds;
+    bool operator==(const PrimaryKey&) const = default;
+  };
+  std::optional<PrimaryKey> primaryKey_;
   std::vector<TraceCounters> tileCounters_;  // reused: one slot per tile
   Subsampler subsampler_;                    // its scratch memory, reused
 };

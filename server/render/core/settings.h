@@ -37,10 +37,20 @@ struct RenderSettings {
   // with a BVH and shadow volumes it costs more tests than it saves.
   bool shadowCache = false;
   bool shadowVolumes = true;  // skip occluders that cannot lie between light and point (3.1.5)
+  // The packet kernels read per-primitive constants (triangle edges, sphere
+  // radius squared and inverse, plane offsets, the eye-relative terms)
+  // worked out once per frame, not at every test (3.1.1).
+  bool precompute = true;
+  // Primary packets with the eye at the origin: per-object terms that
+  // depend only on the origin are per-frame constants (3.1.2).
+  bool eyeAtOrigin = true;
+  // Each render tile's primary packets test only the objects whose
+  // projected bounds overlap the tile, nearest first (3.1.4).
+  bool screenBounds = true;
 
   // The thesis's "pixel size": trace a (width / scale) x (height / scale)
   // image and show each traced pixel as a scale x scale block.
-  int scale = 1;  // 1, 2 or 4
+  int scale = 1;                // 1, 2 or 4
   SubsampleSettings subsample;  // adaptive subsampling (3.2.1), off by default
 
   /// Nothing when the settings are usable, else what is wrong with which field.

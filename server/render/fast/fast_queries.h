@@ -10,6 +10,7 @@ namespace paprsek {
 
 struct FastQueries {
   const FastScene& scene;
+  const PrimaryFrame* primary = nullptr;  // for the packet paths' primary rays
 
   std::optional<Hit> intersect(const Ray& r, float tMin, float tMax, TraceCounters& c) const {
     PrimHit h;

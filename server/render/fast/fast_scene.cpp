@@ -18,7 +18,7 @@ using fast::Primitive;
 /// Splits one scene object into primitives: spheres, planes and triangles
 /// get specialised kernels, everything else is a generic primitive that
 /// calls its shape.
-void addObject(const World& world, size_t object, Part& part) {
+void addObject(const World& world, size_t object, bool precompute, Part& part) {
   const Shape* rest = world.scene().objects[object].shape.get();
   const Vec3 o = world.offset(object);
   auto make = [&](Kind kind, const Shape* shape, uint32_t material, Vec3 a, Vec3 b, Vec3 c,
@@ -30,10 +30,13 @@ void addObject(const World& world, size_t object, Part& part) {
                      material, world.material(material).texture != nullptr};
   };
   if (auto* s = dynamic_cast<const Sphere*>(rest)) {
-    part.bounded.push_back(
-        make(Kind::Sphere, s, s->material(), s->center() + o, {s->radius(), 0, 0}, {}));
+    const float r = s->radius();
+    const Vec3 b = precompute ? Vec3{r, 1 / std::fabs(r), r * r} : Vec3{r, 0, 0};
+    part.bounded.push_back(make(Kind::Sphere, s, s->material(), s->center() + o, b, {}));
   } else if (auto* p = dynamic_cast<const Plane*>(rest)) {
-    part.unbounded.push_back(make(Kind::Plane, p, p->material(), p->point() + o, p->normal(), {}));
+    const Vec3 point = p->point() + o, n = p->normal();
+    const Vec3 offset{precompute ? dot(point, n) : 0, 0, 0};
+    part.unbounded.push_back(make(Kind::Plane, p, p->material(), point, n, offset));
   } else if (auto* t = dynamic_cast<const Triangle*>(rest)) {
     const auto& v = t->vertices();
     part.bounded.push_back(make(Kind::Triangle, t, t->material(), v[0] + o, v[1] + o, v[2] + o));
@@ -51,20 +54,22 @@ void addObject(const World& world, size_t object, Part& part) {
   }
 }
 
-Aabb primitiveBounds(const Primitive& p) {
-  switch (p.kind) {
-    case Kind::Sphere: {
-      Vec3 r{std::fabs(p.b.x)};
-      return {p.a - r, p.a + r};
+/// The packet kernels' forms of the spheres and triangles (PackedPrimitive).
+void packPrimitives(Part& part) {
+  using fast::PackedPrimitive;
+  const bool pre = part.precomputed;
+  part.packed.resize(part.bounded.size());
+  for (size_t i = 0; i < part.bounded.size(); ++i) {
+    const Primitive& p = part.bounded[i];
+    if (p.kind == Kind::Triangle || p.kind == Kind::MeshTriangle) {
+      part.packed[i] = pre ? PackedPrimitive{p.a, p.b - p.a, p.c - p.a, PackedPrimitive::Triangle}
+                           : PackedPrimitive{p.a, p.b, p.c, PackedPrimitive::Triangle};
+    } else if (p.kind == Kind::Sphere) {
+      const float r = p.b.x;
+      const uint32_t slot = uint32_t(part.spheres.size());
+      part.packed[i] = {p.a, {r, pre ? r * r : 0, 0}, {}, PackedPrimitive::Sphere, slot};
+      part.spheres.push_back(uint32_t(i));
     }
-    case Kind::Triangle:
-    case Kind::MeshTriangle: {
-      Aabb b;
-      b.extend(p.a), b.extend(p.b), b.extend(p.c);
-      return b;
-    }
-    default:
-      return p.shape->bounds();
   }
 }
 
@@ -91,14 +96,7 @@ void buildBvh(Part& part, std::span<const Aabb> boxes) {
   }
   part.bvh.renumberInLeafOrder();
   part.wide = WideBvh::collapse(part.bvh);
-  part.packed.resize(part.bounded.size());
-  for (size_t i = 0; i < part.bounded.size(); ++i) {
-    const Primitive& p = part.bounded[i];
-    if (p.kind == Kind::Triangle || p.kind == Kind::MeshTriangle)
-      part.packed[i] = {p.a, p.b - p.a, p.c - p.a, fast::PackedPrimitive::Triangle};
-    else if (p.kind == Kind::Sphere)
-      part.packed[i] = {p.a, p.b, {}, fast::PackedPrimitive::Sphere};
-  }
+  packPrimitives(part);
   part.testWhole = part.packed.size() <= fast::kTestWholeLimit &&
                    std::all_of(part.packed.begin(), part.packed.end(), [](const auto& p) {
                      return p.kind != fast::PackedPrimitive::Other;
@@ -115,11 +113,13 @@ std::shared_ptr<const Part> buildPart(const World& world, bool moving, const Fas
   }
   part->bounded.reserve(count);
   for (size_t i = 0; i < world.objectCount(); ++i)
-    if (world.scene().objects[i].motion.has_value() == moving) addObject(world, i, *part);
+    if (world.scene().objects[i].motion.has_value() == moving)
+      addObject(world, i, options.precompute, *part);
   std::vector<Aabb> boxes;
   boxes.reserve(part->bounded.size());
-  for (const Primitive& p : part->bounded) boxes.push_back(primitiveBounds(p));
+  for (const Primitive& p : part->bounded) boxes.push_back(fast::primitiveBounds(p));
   part->accel = options.accel;
+  part->precomputed = options.precompute;
   if (options.accel == AccelKind::KdTree)
     part->kd = KdTree::build(boxes);
   else
@@ -129,11 +129,32 @@ std::shared_ptr<const Part> buildPart(const World& world, bool moving, const Fas
 
 }  // namespace
 
+namespace fast {
+
+Aabb primitiveBounds(const Primitive& p) {
+  switch (p.kind) {
+    case Kind::Sphere: {
+      Vec3 r{std::fabs(p.b.x)};
+      return {p.a - r, p.a + r};
+    }
+    case Kind::Triangle:
+    case Kind::MeshTriangle: {
+      Aabb b;
+      b.extend(p.a), b.extend(p.b), b.extend(p.c);
+      return b;
+    }
+    default:
+      return p.shape->bounds();
+  }
+}
+
+}  // namespace fast
+
 FastScene::FastScene(const World& world, const FastOptions& options, const FastScene* previous)
     : impl_(std::make_unique<Impl>()) {
   auto start = std::chrono::steady_clock::now();
-  bool reuse = previous && previous->impl_->scene == &world.scene() &&
-               previous->impl_->options.accel == options.accel;
+  bool reuse =
+      previous && previous->impl_->scene == &world.scene() && previous->impl_->options == options;
   impl_->scene = &world.scene();
   impl_->options = options;
   impl_->parts[0] = reuse ? previous->impl_->parts[0] : buildPart(world, false, options);

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "render/core/camera.h"
 #include "render/core/counters.h"
 #include "render/core/settings.h"
 #include "render/core/world.h"
@@ -18,7 +19,16 @@ namespace paprsek {
 
 struct FastOptions {
   AccelKind accel = AccelKind::Bvh;
+  /// Per-primitive constants worked out once at build (thesis 3.1.1):
+  /// triangle edges, sphere radius squared and inverse, plane offsets.
+  /// Without, the packet kernels work them out at every test.
+  bool precompute = true;
+
+  bool operator==(const FastOptions&) const = default;
 };
+
+struct PrimaryFrame;
+struct PacketFootprint;
 
 /// Nearest hit of one ray, before surface details are worked out.
 struct PrimHit {
@@ -70,8 +80,17 @@ class FastScene {
   /// its object's only primitive (the adaptive grid's exact fill); returns
   /// false, testing nothing, for a mesh triangle.
   template <int N>
-  bool intersectAlone(RayPacket<N>& packet, vmask<N> active, int32_t prim,
-                      TraceCounters& c) const;
+  bool intersectAlone(RayPacket<N>& packet, vmask<N> active, int32_t prim, TraceCounters& c) const;
+  /// Prepares `frame` for primary rays of `camera` on a settings.width x
+  /// settings.height image: the eye-relative terms (settings.eyeAtOrigin)
+  /// and the screen-space tile lists (settings.screenBounds).
+  void preparePrimary(const Camera& camera, const RenderSettings& settings,
+                      PrimaryFrame& frame) const;
+  /// intersect() for primary rays from the eye `frame` was prepared for,
+  /// through `footprint`; other rays go through intersect().
+  template <int N>
+  void intersectPrimary(RayPacket<N>& packet, vmask<N> active, const PrimaryFrame& frame,
+                        const PacketFootprint& footprint, TraceCounters& c) const;
   /// Which active lanes have any hit in (tMin, tMax).
   template <int N>
   vmask<N> occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,
@@ -105,6 +124,9 @@ class FastScene {
   void intersectLanes(RayPacket<N>& r, vmask<N> active, int part, TraceCounters& c) const;
   template <int N>
   vmask<N> occludedLanes(const RayPacket<N>& r, vmask<N> active, int part, TraceCounters& c) const;
+  template <int N>
+  void intersectTileList(RayPacket<N>& r, vmask<N> active, const PrimaryFrame& frame,
+                         const PacketFootprint& footprint, TraceCounters& c) const;
 
   std::unique_ptr<Impl> impl_;
 };

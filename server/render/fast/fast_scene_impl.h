@@ -24,8 +24,9 @@ struct Primitive {
   uint32_t element;    // triangle index within a mesh
   const Shape* shape;  // the source shape (at rest; see offset) or, for generics, as placed
   Vec3 offset;         // motion offset of the object at this frame
-  Vec3 a, b,
-      c;  // sphere: a = centre, b.x = radius; triangle: vertices; plane: a = point, b = normal
+  // Sphere: a = centre, b.x = radius (precomputed: b.y = 1 / |radius|, b.z = radius^2);
+  // triangle: vertices; plane: a = point, b = normal (c.x = a.b precomputed).
+  Vec3 a, b, c;
   uint32_t material = 0;  // sphere, plane and triangle primitives: their material
   bool textured = false;  // that material has a texture (shading then needs uv)
 };
@@ -33,12 +34,14 @@ struct Primitive {
 /// What the packet kernels of spheres and triangles read, kept beside
 /// its neighbours in leaf order so a leaf's primitives share cache lines.
 /// Triangle: the first vertex and the edges from it (as
-/// detail::intersectTriangle works them out); sphere: a = centre, e1.x =
-/// radius. Other primitives are tested through Part::bounded.
+/// detail::intersectTriangle works them out), or without precompute the
+/// three vertices; sphere: a = centre, e1.x = radius (e1.y = radius^2
+/// precomputed). Other primitives are tested through Part::bounded.
 struct PackedPrimitive {
   enum Kind : uint32_t { Other, Triangle, Sphere };
   Vec3 a, e1, e2;
-  Kind kind = Other;
+  uint32_t kind : 2 = Other;  // a Kind
+  uint32_t slot : 30 = 0;     // sphere: its index in Part::spheres
 };
 
 /// One acceleration structure with its primitives: the static objects
@@ -51,10 +54,17 @@ struct Part {
   // a packet than walked to: the packet walk then skips the BVH.
   bool testWhole = false;
   AccelKind accel = AccelKind::Bvh;
+  // Each primitive's constants worked out at build (FastOptions::precompute):
+  // once per frame for moving objects, once per scene for static ones.
+  bool precomputed = true;
+  std::vector<uint32_t> spheres;  // BVH: the packed slots of the spheres
   Bvh bvh;
   WideBvh wide;  // the BVH collapsed for coherent packets
   KdTree kd;
 };
+
+/// The primitive's box (as placed at this frame).
+Aabb primitiveBounds(const Primitive& p);
 
 /// Primitive ids in PrimHit: part (0 static, 1 moving) in bit 30,
 /// unbounded flag in bit 29, index below.

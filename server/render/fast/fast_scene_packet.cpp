@@ -1,25 +1,14 @@
 // FastScene's packet queries: unbounded primitives against the whole
 // packet, then one shared walk of each acceleration structure.
 
-#include <array>
-
-#include "render/accel/bvh_traverse.h"
-#include "render/accel/wide_traverse.h"
-#include "render/fast/fast_scene_impl.h"
 #include "render/fast/packet_kernels.h"
+#include "render/fast/packet_walk.h"
 
 namespace paprsek {
 namespace {
 
+using fast::forEachLeaf;
 using fast::Part;
-
-template <int N>
-SlabPacket<N> slabPacket(const RayPacket<N>& r, vmask<N> active) {
-  SlabPacket<N> p{r.ox, r.oy, r.oz, 1.0f / r.dx, 1.0f / r.dy, 1.0f / r.dz, {}};
-  int lead = stdx::find_first_set(active);
-  p.negative = {r.dx[lead] < 0, r.dy[lead] < 0, r.dz[lead] < 0};
-  return p;
-}
 
 /// Lanes whose origin is not strictly on the light's side of the plane:
 /// only their way to the light can cross it (a segment between two points
@@ -34,46 +23,16 @@ vmask<N> acrossPlane(const RayPacket<N>& r, const fast::Primitive& plane, Vec3 l
   return side == side;  // the light is on the plane: every lane may cross
 }
 
-/// 0, 1, ... kTestWholeLimit - 1: the slots of a part tested whole.
-constexpr std::array<uint32_t, fast::kTestWholeLimit> kFirstIndices = [] {
-  std::array<uint32_t, fast::kTestWholeLimit> a{};
-  for (uint32_t i = 0; i < a.size(); ++i) a[i] = i;
-  return a;
-}();
-
-/// Runs `leaf(slots, reach)` over the leaves the active lanes reach: all
-/// primitives at once in a part tested whole, else the wide BVH when the
-/// lanes' directions agree in sign (primary and shadow packets), else the
-/// binary one. The KD-tree has no packet walk: its
-/// lanes go one by one.
-template <int N, class LeafFn>
-void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
-  if (part.testWhole) {
-    if (!part.bounded.empty()) leaf(std::span(kFirstIndices.data(), part.bounded.size()), active);
-    return;
-  }
-  const SlabPacket<N> p = slabPacket(r, active);
-  PacketInterval interval;
-  auto prefetch = [&](uint32_t first, uint32_t count) {
-    const char* data = reinterpret_cast<const char*>(&part.packed[first]);
-    for (size_t line = 0; line < count * sizeof(fast::PackedPrimitive); line += 64)
-      __builtin_prefetch(data + line);
-  };
-  if (!part.wide.empty() && packetInterval(p, r.tMin, active, interval))
-    wideTraversePacket(part.wide, p, interval, r.tMin, r.tMax, active, leaf, prefetch);
-  else
-    bvhTraversePacket(part.bvh, p, r.tMin, r.tMax, active, leaf);
-}
-
 }  // namespace
 
 template <int N>
 void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) const {
   if (stdx::none_of(active)) return;
+  const bool pre = impl_->options.precompute;
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
     for (uint32_t i = 0; i < part.unbounded.size(); ++i)
-      fast::testPacket(part.unbounded[i], fast::primitiveId(pi, true, i), r, active, c);
+      fast::testPacket(part.unbounded[i], pre, fast::primitiveId(pi, true, i), r, active, c);
   }
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
@@ -85,9 +44,9 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
       for (uint32_t index : prims) {
         const int32_t id = fast::primitiveId(pi, false, index);
         if (part.packed[index].kind != fast::PackedPrimitive::Other)
-          fast::testPacked(part.packed[index], id, r, reach, c);
+          fast::testPacked(part.packed[index], pre, id, r, reach, c);
         else
-          fast::testPacket(part.bounded[index], id, r, reach, c);
+          fast::testPacket(part.bounded[index], pre, id, r, reach, c);
       }
       return vmask<N>(false);
     });
@@ -99,7 +58,7 @@ bool FastScene::intersectAlone(RayPacket<N>& r, vmask<N> active, int32_t prim,
                                TraceCounters& c) const {
   const fast::Primitive& p = impl_->primitive(prim);
   if (p.kind == fast::Kind::MeshTriangle) return false;
-  fast::testPacket(p, prim, r, active, c);
+  fast::testPacket(p, impl_->options.precompute, prim, r, active, c);
   return true;
 }
 
@@ -107,6 +66,7 @@ template <int N>
 vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,
                              ShadowHints hints) const {
   int32_t* blocker = hints.blocker;
+  const bool pre = impl_->options.precompute;
   vmask<N> blocked(false);
   if (stdx::none_of(active)) return blocked;
   RayPacket<N> r = packet;  // hits shorten its tMax; the caller's stays as given
@@ -116,7 +76,7 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
     if (blocker) *blocker = id;
   };
   auto test = [&](const fast::Primitive& p, int32_t id, vmask<N> lanes) {
-    record(fast::testPacket(p, id, r, lanes && !blocked, c), id);
+    record(fast::testPacket(p, pre, id, r, lanes && !blocked, c), id);
   };
   auto done = [&](vmask<N> lanes) { return stdx::all_of(blocked || !lanes); };
   // Shadow cache (thesis 3.1.5): the last occluder first; neighbouring
@@ -149,7 +109,7 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
       for (uint32_t index : prims) {
         const int32_t id = fast::primitiveId(pi, false, index);
         if (part.packed[index].kind != fast::PackedPrimitive::Other)
-          record(fast::testPacked(part.packed[index], id, r, reach && !blocked, c), id);
+          record(fast::testPacked(part.packed[index], pre, id, r, reach && !blocked, c), id);
         else
           test(part.bounded[index], id, reach);
         if (done(reach)) break;
@@ -192,13 +152,20 @@ void FastScene::shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool textur
     const vmask<N> lanes = toFloatMask<N>(same);
     const bool needsUv = texturesOn && p.textured;
     if (p.kind == fast::Kind::Sphere && !needsUv) {
-      // normalize(P - centre) on all lanes of this sphere at once.
+      // normalize(P - centre) on all lanes of this sphere at once: P lies
+      // on the sphere, so a precomputed 1 / |radius| does it.
       const vfloat<N> x = r.ox + r.dx * r.tMax - p.a.x, y = r.oy + r.dy * r.tMax - p.a.y,
                       z = r.oz + r.dz * r.tMax - p.a.z;
-      const vfloat<N> len = stdx::sqrt(x * x + y * y + z * z);
-      where(lanes, out.nx) = x / len;
-      where(lanes, out.ny) = y / len;
-      where(lanes, out.nz) = z / len;
+      if (impl_->options.precompute) {
+        where(lanes, out.nx) = x * p.b.y;
+        where(lanes, out.ny) = y * p.b.y;
+        where(lanes, out.nz) = z * p.b.y;
+      } else {
+        const vfloat<N> len = stdx::sqrt(x * x + y * y + z * z);
+        where(lanes, out.nx) = x / len;
+        where(lanes, out.ny) = y / len;
+        where(lanes, out.nz) = z / len;
+      }
       where(same, out.material) = int32_t(p.material);
     } else if (p.kind == fast::Kind::Plane && !needsUv) {
       where(lanes, out.nx) = p.b.x;
@@ -224,7 +191,8 @@ void FastScene::shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool textur
   template vmask<N> FastScene::occluded<N>(const RayPacket<N>&, vmask<N>, TraceCounters&,      \
                                            ShadowHints) const;                                 \
   template void FastScene::shadingSurfaces<N>(const RayPacket<N>&, vmask<N>, bool,             \
-                                              SurfacePacket<N>&) const;
+                                              SurfacePacket<N>&) const;                        \
+  template void FastScene::intersectLanes<N>(RayPacket<N>&, vmask<N>, int, TraceCounters&) const;
 PAPRSEK_PACKET_WIDTH(4)
 PAPRSEK_PACKET_WIDTH(8)
 PAPRSEK_PACKET_WIDTH(16)

@@ -1,5 +1,7 @@
 #include "render/fast/fast_tracer.h"
 
+#include <algorithm>
+
 #include "render/core/tracer_impl.h"
 #include "render/fast/fast_queries.h"
 #include "render/fast/packet_shader.h"
@@ -43,7 +45,10 @@ void FastTracer::renderSingleRays(const TileRect& tile, Image8& image,
 template <int N>
 void FastTracer::renderPackets(const TileRect& tile, Image8& image, TraceCounters& counters) const {
   const RenderSettings& s = request_.settings;
-  const PacketShader<N> shader(scene_, world_, s, counters);
+  PacketShader<N> shader(scene_, world_, s, counters);
+  shader.primary(primary_);
+  const int64_t listed =
+      primary_ && primary_->screenBounds ? int64_t(primary_->tiles.tileAt(tile.x0, tile.y0)) : -1;
   constexpr int bw = blockWidth(N), bh = N / bw;
   const int n = s.samplesPerAxis;
   const float inv = 1.0f / float(n * n);
@@ -54,6 +59,8 @@ void FastTracer::renderPackets(const TileRect& tile, Image8& image, TraceCounter
       vmask<N> inside(false);
       for (int lane = 0; lane < N; ++lane)
         inside[lane] = bx + lane % bw < tile.x1 && by + lane / bw < tile.y1;
+      shader.footprint({listed, float(bx), float(by), float(std::min(bx + bw, tile.x1)),
+                        float(std::min(by + bh, tile.y1))});
       ColorPacket<N> sum;
       for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {

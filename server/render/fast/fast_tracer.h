@@ -5,14 +5,18 @@
 #include "render/core/frame.h"
 #include "render/core/tile.h"
 #include "render/fast/fast_scene.h"
+#include "render/fast/primary_frame.h"
 
 namespace paprsek {
 
 /// Renders tiles of one frame. Cheap to make; holds no per-frame memory.
 class FastTracer {
  public:
-  FastTracer(const FastScene& scene, const World& world, const FrameRequest& request)
-      : scene_(scene), world_(world), request_(request) {}
+  /// `primary`: the frame's primary-ray terms, prepared for request's
+  /// camera and traced size (null: none).
+  FastTracer(const FastScene& scene, const World& world, const FrameRequest& request,
+             const PrimaryFrame* primary = nullptr)
+      : scene_(scene), world_(world), request_(request), primary_(primary) {}
 
   void renderTile(const TileRect& tile, Image8& image, TraceCounters& counters) const;
 
@@ -24,6 +28,7 @@ class FastTracer {
   const FastScene& scene_;
   const World& world_;
   const FrameRequest& request_;
+  const PrimaryFrame* primary_;
 };
 
 }  // namespace paprsek

@@ -8,19 +8,20 @@
 namespace paprsek::fast {
 
 /// Nearest sphere root per lane in (tMin, tMax); returns the lanes that hit.
+/// `radius2`: the radius squared.
 template <int N>
-PAPRSEK_SIMD_INLINE vmask<N> sphereHits(const RayPacket<N>& r, Vec3 center, float radius,
+PAPRSEK_SIMD_INLINE vmask<N> sphereHits(const RayPacket<N>& r, Vec3 center, float radius2,
                                         vfloat<N>& t) {
   const vfloat<N> ocx = r.ox - center.x, ocy = r.oy - center.y, ocz = r.oz - center.z;
   const vfloat<N> a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
   const vfloat<N> b = ocx * r.dx + ocy * r.dy + ocz * r.dz;
   const vfloat<N> s = b / a;
   const vfloat<N> lx = ocx - r.dx * s, ly = ocy - r.dy * s, lz = ocz - r.dz * s;
-  const vfloat<N> disc = a * (radius * radius - (lx * lx + ly * ly + lz * lz));
+  const vfloat<N> disc = a * (radius2 - (lx * lx + ly * ly + lz * lz));
   vmask<N> hit = disc >= 0;
   if (stdx::none_of(hit)) return hit;
   // detail::quadraticRoots, lane-wise (a zero discriminant gives -b / a twice).
-  const vfloat<N> c = ocx * ocx + ocy * ocy + ocz * ocz - radius * radius;
+  const vfloat<N> c = ocx * ocx + ocy * ocy + ocz * ocz - radius2;
   const vfloat<N> sq = stdx::sqrt(vmax(disc, vfloat<N>(0.0f)));
   vfloat<N> q = sq - b;
   where(b > 0, q) = -(b + sq);
@@ -43,26 +44,42 @@ PAPRSEK_SIMD_INLINE vmask<N> planeHits(const RayPacket<N>& r, Vec3 point, Vec3 n
   return denom != 0 && t > r.tMin && t < r.tMax;
 }
 
-/// Möller–Trumbore per lane (detail::intersectTriangle) on the first
-/// vertex and the edges e1 = b - a, e2 = c - a.
+/// planeHits with the plane's offset `offset` = point.n worked out before.
 template <int N>
-PAPRSEK_SIMD_INLINE vmask<N> triangleEdgeHits(const RayPacket<N>& r, Vec3 a, Vec3 e1, Vec3 e2,
-                                              vfloat<N>& t, vfloat<N>& u, vfloat<N>& v) {
+PAPRSEK_SIMD_INLINE vmask<N> planeOffsetHits(const RayPacket<N>& r, Vec3 n, float offset,
+                                             vfloat<N>& t) {
+  const vfloat<N> denom = r.dx * n.x + r.dy * n.y + r.dz * n.z;
+  t = (offset - (r.ox * n.x + r.oy * n.y + r.oz * n.z)) / denom;
+  return denom != 0 && t > r.tMin && t < r.tMax;
+}
+
+/// Möller–Trumbore per lane (detail::intersectTriangle) on the edges e1 =
+/// b - a, e2 = c - a, from s = origin - a: one value per lane (S a
+/// vfloat<N>) or, for rays sharing their origin, one for all (S a float).
+template <int N, class S>
+PAPRSEK_SIMD_INLINE vmask<N> triangleHitsFrom(const RayPacket<N>& r, S sx, S sy, S sz, Vec3 e1,
+                                              Vec3 e2, vfloat<N>& t, vfloat<N>& u, vfloat<N>& v) {
   const vfloat<N> px = r.dy * e2.z - r.dz * e2.y;
   const vfloat<N> py = r.dz * e2.x - r.dx * e2.z;
   const vfloat<N> pz = r.dx * e2.y - r.dy * e2.x;
   const vfloat<N> det = e1.x * px + e1.y * py + e1.z * pz;
   const vfloat<N> inv = 1.0f / det;
-  const vfloat<N> sx = r.ox - a.x, sy = r.oy - a.y, sz = r.oz - a.z;
   u = (sx * px + sy * py + sz * pz) * inv;
   vmask<N> ok = det != 0 && u >= 0 && u <= 1;
   if (stdx::none_of(ok)) return ok;
-  const vfloat<N> qx = sy * e1.z - sz * e1.y;
-  const vfloat<N> qy = sz * e1.x - sx * e1.z;
-  const vfloat<N> qz = sx * e1.y - sy * e1.x;
+  const S qx = sy * e1.z - sz * e1.y;
+  const S qy = sz * e1.x - sx * e1.z;
+  const S qz = sx * e1.y - sy * e1.x;
   v = (r.dx * qx + r.dy * qy + r.dz * qz) * inv;
   t = (e2.x * qx + e2.y * qy + e2.z * qz) * inv;
   return ok && v >= 0 && u + v <= 1 && t > r.tMin && t < r.tMax;
+}
+
+/// triangleHitsFrom on the first vertex and the edges from it.
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> triangleEdgeHits(const RayPacket<N>& r, Vec3 a, Vec3 e1, Vec3 e2,
+                                              vfloat<N>& t, vfloat<N>& u, vfloat<N>& v) {
+  return triangleHitsFrom<N, vfloat<N>>(r, r.ox - a.x, r.oy - a.y, r.oz - a.z, e1, e2, t, u, v);
 }
 
 template <int N>
@@ -83,31 +100,40 @@ PAPRSEK_SIMD_INLINE vmask<N> commit(RayPacket<N>& r, vmask<N> hit, int32_t id, c
   return hit;
 }
 
+/// The lanes of a packed sphere or triangle; `pre`: its constants were
+/// worked out at build (Part::precomputed), else they are here.
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> packedHits(const PackedPrimitive& p, bool pre, const RayPacket<N>& r,
+                                        vfloat<N>& t, vfloat<N>& u, vfloat<N>& v) {
+  if (p.kind == PackedPrimitive::Sphere)
+    return sphereHits(r, p.a, pre ? p.e1.y : p.e1.x * p.e1.x, t);
+  return pre ? triangleEdgeHits(r, p.a, p.e1, p.e2, t, u, v)
+             : triangleHits(r, p.a, p.e1, p.e2, t, u, v);
+}
+
 /// testPacket for a packed sphere or triangle.
 template <int N>
-PAPRSEK_SIMD_FLATTEN vmask<N> testPacked(const PackedPrimitive& p, int32_t id, RayPacket<N>& r,
-                                         vmask<N> active, TraceCounters& c) {
+PAPRSEK_SIMD_FLATTEN vmask<N> testPacked(const PackedPrimitive& p, bool pre, int32_t id,
+                                         RayPacket<N>& r, vmask<N> active, TraceCounters& c) {
   vfloat<N> t(0.0f), u(0.0f), v(0.0f);
-  const vmask<N> hit =
-      active && (p.kind == PackedPrimitive::Sphere ? sphereHits(r, p.a, p.e1.x, t)
-                                                   : triangleEdgeHits(r, p.a, p.e1, p.e2, t, u, v));
+  const vmask<N> hit = active && packedHits(p, pre, r, t, u, v);
   c.intersectionTests += uint64_t(stdx::popcount(active));
   return commit(r, hit, id, t, u, v);
 }
 
 /// Tests one primitive against the active lanes, keeping nearer hits;
-/// returns the lanes whose hit it became.
+/// returns the lanes whose hit it became. `pre` as for packedHits.
 template <int N>
-PAPRSEK_SIMD_FLATTEN vmask<N> testPacket(const Primitive& p, int32_t id, RayPacket<N>& r,
+PAPRSEK_SIMD_FLATTEN vmask<N> testPacket(const Primitive& p, bool pre, int32_t id, RayPacket<N>& r,
                                          vmask<N> active, TraceCounters& c) {
   vfloat<N> t(0.0f), u(0.0f), v(0.0f);
   vmask<N> hit;
   switch (p.kind) {
     case Kind::Sphere:
-      hit = active && sphereHits(r, p.a, p.b.x, t);
+      hit = active && sphereHits(r, p.a, pre ? p.b.z : p.b.x * p.b.x, t);
       break;
     case Kind::Plane:
-      hit = active && planeHits(r, p.a, p.b, t);
+      hit = active && (pre ? planeOffsetHits(r, p.b, p.c.x, t) : planeHits(r, p.a, p.b, t));
       break;
     case Kind::Triangle:
     case Kind::MeshTriangle:

@@ -40,7 +40,7 @@ ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active,
                                       RayKind kind) const {
   countRays<N>(kind, active, counters_);
   RayPacket<N> r = rays;
-  if (!pin_ || !intersectPinned(r, active)) scene_.intersect(r, active, counters_);
+  if (!pin_ || !intersectPinned(r, active)) intersect(r, active, depth, kind);
   const vmask<N> hit = active && toFloatMask<N>(r.prim != kNoPrimitive);
   ColorPacket<N> color;
   const Color bg = world_.scene().background;
@@ -70,6 +70,14 @@ ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active,
   where(hit, color.b) = color.b + bounced.b;
   if (record_ && depth == 0) recordSplit(hit, sp, local, keep, bounced);
   return color;
+}
+
+template <int N>
+void PacketShader<N>::intersect(RayPacket<N>& r, vmask<N> active, int depth, RayKind kind) const {
+  if (primary_ && depth == 0 && kind == RayKind::Primary)
+    scene_.intersectPrimary(r, active, *primary_, footprint_, counters_);
+  else
+    scene_.intersect(r, active, counters_);
 }
 
 template <int N>
@@ -217,9 +225,8 @@ void PacketShader<N>::recordLit(size_t light, vmask<N> lit) const {
 }
 
 template <int N>
-void PacketShader<N>::recordSplit(vmask<N> hit, const SurfacePacket<N>& sp,
-                                  const LocalLight& local, const vfloat<N>& keep,
-                                  const ColorPacket<N>& bounced) const {
+void PacketShader<N>::recordSplit(vmask<N> hit, const SurfacePacket<N>& sp, const LocalLight& local,
+                                  const vfloat<N>& keep, const ColorPacket<N>& bounced) const {
   for (int lane = 0; lane < N; ++lane) {
     grid::Sample* sample = record_->samples[lane];
     if (!sample || !hit[lane]) continue;

@@ -8,6 +8,7 @@
 #include "render/core/tracer.h"
 #include "render/fast/fast_scene.h"
 #include "render/fast/packet_record.h"
+#include "render/fast/primary_frame.h"
 #include "render/simd/math.h"
 
 namespace paprsek {
@@ -42,6 +43,10 @@ class PacketShader {
   void record(const PacketRecord<N>* record) { record_ = record; }
   /// Pins the lanes to one path (the exact fill); null traces normally.
   void pin(PacketPin<N>* pin) { pin_ = pin; }
+  /// This frame's primary-ray terms (null: primary rays as any other).
+  void primary(const PrimaryFrame* frame) { primary_ = frame; }
+  /// Where the next primary packets pass (their render tile).
+  void footprint(const PacketFootprint& f) { footprint_ = f; }
 
  private:
   /// What shading needs at each lane's hit, gathered from the scene.
@@ -69,6 +74,7 @@ class PacketShader {
   /// With a pin, the lanes' hits on the object the path's next node saw
   /// alone; false when the whole scene must be asked.
   bool intersectPinned(RayPacket<N>& r, vmask<N> active) const;
+  void intersect(RayPacket<N>& r, vmask<N> active, int depth, RayKind kind) const;
   void recordHits(const RayPacket<N>& r, vmask<N> active, vmask<N> hit) const;
   void recordLit(size_t light, vmask<N> lit) const;
   void recordSplit(vmask<N> hit, const SurfacePacket<N>& sp, const LocalLight& local,
@@ -85,6 +91,8 @@ class PacketShader {
   mutable boost::container::small_vector<int32_t, 8> lastBlocker_;
   const PacketRecord<N>* record_ = nullptr;
   PacketPin<N>* pin_ = nullptr;
+  const PrimaryFrame* primary_ = nullptr;
+  PacketFootprint footprint_;
 };
 
 }  // namespace paprsek

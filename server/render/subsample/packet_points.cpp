@@ -6,8 +6,10 @@
 
 namespace paprsek {
 PointTracer::PointTracer(const FastScene& scene, const World& world, const FrameRequest& request,
-                         TraceCounters& counters)
-    : request_(request), shader_(scene, world, request.settings, counters) {}
+                         TraceCounters& counters, const PrimaryFrame* primary)
+    : request_(request), shader_(scene, world, request.settings, counters) {
+  shader_.primary(primary);
+}
 
 void PointTracer::trace(const float* x, const float* y, int count, Color* out,
                         const PacketRecord<kPointLanes>* record) {

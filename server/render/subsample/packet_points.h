@@ -19,8 +19,9 @@ inline constexpr int kPointLanes = 16;
 /// each task, with the task's counters.
 class PointTracer {
  public:
+  /// `primary`: the frame's primary-ray terms (FastScene::preparePrimary), or null.
   PointTracer(const FastScene& scene, const World& world, const FrameRequest& request,
-              TraceCounters& counters);
+              TraceCounters& counters, const PrimaryFrame* primary = nullptr);
 
   /// Traces up to kPointLanes points (x[i], y[i]) in image coordinates of
   /// request's size; writes colours to `out`. With `record`, also records

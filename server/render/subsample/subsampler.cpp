@@ -166,7 +166,7 @@ struct Subsampler::Frame {
     pool.parallelFor(tasks, [&](size_t t) {
       const size_t end = std::min(pending.size(), (t + 1) * kSamplesPerTask);
       if constexpr (kPackets) {
-        PointTracer tracer(queries.scene, world, request, self.chunkCounters_[t]);
+        PointTracer tracer(queries.scene, world, request, self.chunkCounters_[t], queries.primary);
         for (size_t i = t * kSamplesPerTask; i < end; i += kPointLanes)
           traceSamplePacket(&pending[i], int(std::min<size_t>(kPointLanes, end - i)), tracer);
       } else {
@@ -202,7 +202,7 @@ struct Subsampler::Frame {
       taskCounters.assign(tasks, TraceCounters{});
       pool.parallelFor(tasks, [&](size_t t) {
         const size_t end = std::min(pixels.size(), (t + 1) * kEdgePixelsPerTask);
-        PointTracer tracer(queries.scene, world, request, taskCounters[t]);
+        PointTracer tracer(queries.scene, world, request, taskCounters[t], queries.primary);
         for (size_t i = t * kEdgePixelsPerTask; i < end; i += kPointLanes) {
           const int n = int(std::min<size_t>(kPointLanes, end - i));
           float xs[kPointLanes], ys[kPointLanes];
@@ -274,9 +274,8 @@ struct Subsampler::Frame {
     const grid::CellBox& box = self.boxes_[cellIndex];
     if constexpr (kPackets) {
       if (!self.leafEdge_[cellIndex] && settings().samplesPerAxis == 1) {
-        strays += tracer->tracePinned(self.paths_[cell.corners[grid::kTopLeft]],
-                                      box.columns.begin, box.rows.begin, box.columns.end,
-                                      box.rows.end, image);
+        strays += tracer->tracePinned(self.paths_[cell.corners[grid::kTopLeft]], box.columns.begin,
+                                      box.rows.begin, box.columns.end, box.rows.end, image);
         return;
       }
     }
@@ -293,9 +292,9 @@ struct Subsampler::Frame {
       if (self.leafEdge_[cellIndex] && settings().subsample.fill == UniformFill::Exact &&
           settings().samplesPerAxis == 1 && sameObjects(cell, known)) {
         self.leafEdge_[cellIndex] = 2;
-        strays += tracer->tracePinned(self.paths_[cell.corners[grid::kTopLeft]],
-                                      box.columns.begin, box.rows.begin, box.columns.end,
-                                      box.rows.end, image, known.data());
+        strays +=
+            tracer->tracePinned(self.paths_[cell.corners[grid::kTopLeft]], box.columns.begin,
+                                box.rows.begin, box.columns.end, box.rows.end, image, known.data());
         return;
       }
     }
@@ -324,7 +323,8 @@ struct Subsampler::Frame {
     pool.parallelFor(tasks, [&](size_t t) {
       const size_t end = std::min(cells.size(), (t + 1) * kCellsPerTask);
       std::optional<PointTracer> tracer;
-      if constexpr (kPackets) tracer.emplace(queries.scene, world, request, self.chunkCounters_[t]);
+      if constexpr (kPackets)
+        tracer.emplace(queries.scene, world, request, self.chunkCounters_[t], queries.primary);
       for (size_t i = t * kCellsPerTask; i < end; ++i) {
         self.boxes_[i] = grid::cellBox(*self.grid_, cells[i]);
         if (cells[i].fill == grid::CellFill::Traced)
@@ -504,7 +504,8 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
     outcomes_.resize(active_.size());
     pool.parallelFor(taskCount(active_.size(), kClassifyPerTask), [&](size_t t) {
       const size_t end = std::min(active_.size(), (t + 1) * kClassifyPerTask);
-      for (size_t i = t * kClassifyPerTask; i < end; ++i) outcomes_[i] = classify(nodes_[active_[i]]);
+      for (size_t i = t * kClassifyPerTask; i < end; ++i)
+        outcomes_[i] = classify(nodes_[active_[i]]);
     });
     const size_t splits = size_t(std::count(outcomes_.begin(), outcomes_.end(), Outcome::Split));
     shared_.reset(4 * splits, std::max(0, grid.depth - level - 1));  // up to 4 shared points each

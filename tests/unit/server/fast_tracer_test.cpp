@@ -144,3 +144,89 @@ TEST(Techniques, ShadowVolumesKeepThePictureAndSkipTheWalls) {
 
 }  // namespace
 }  // namespace paprsek
+
+namespace paprsek {
+namespace {
+
+/// The per-frame techniques of thesis 3.1.1, 3.1.2 and 3.1.4, each off in turn.
+struct Switches {
+  const char* name;
+  bool precompute, eyeAtOrigin, screenBounds;
+};
+
+constexpr Switches kSwitches[] = {{"all on", true, true, true},
+                                  {"no precompute", false, true, true},
+                                  {"no eye at origin", true, false, true},
+                                  {"no screen bounds", true, true, false},
+                                  {"all off", false, false, false}};
+
+class SwitchesMatchReference : public testing::TestWithParam<const char*> {};
+
+TEST_P(SwitchesMatchReference, OnAndOff) {
+  auto scene =
+      std::make_shared<const Scene>(loadScene(kScenes / (std::string(GetParam()) + ".json")));
+  const CameraSpec& c = scene->camera;
+  FrameRequest request{*Camera::lookAt(c.eye, c.target, c.up, c.fovY), {}, 1.3};
+  request.settings.width = 150;
+  request.settings.height = 100;
+  request.settings.maxDepth = scene->maxDepth;
+  request.settings.tracer = TracerKind::Reference;
+  auto pool = makeThreadPool(0);
+  FrameBuffers reference;
+  Renderer(scene).render(request, reference, *pool);
+
+  request.settings.tracer = TracerKind::Fast;
+  for (const Switches& v : kSwitches)
+    for (int packetWidth : {16, 8}) {
+      request.settings.precompute = v.precompute;
+      request.settings.eyeAtOrigin = v.eyeAtOrigin;
+      request.settings.screenBounds = v.screenBounds;
+      request.settings.packetWidth = packetWidth;
+      FrameBuffers fast;
+      Renderer(scene).render(request, fast, *pool);
+      EXPECT_LE(fractionOff(fast.image, reference.image), 0.001)
+          << GetParam() << ": " << v.name << ", packet width " << packetWidth;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(ThesisScenes, SwitchesMatchReference,
+                         testing::Values("spheres", "mirrors", "textured"),
+                         [](const auto& param) { return std::string(param.param); });
+
+// One renderer through frames that change camera and switches: the
+// per-frame terms follow (Renderer keeps them while nothing changes).
+TEST(Techniques, PerFrameTermsFollowTheCameraAndTheSwitches) {
+  auto scene = std::make_shared<const Scene>(loadScene(kScenes / "spheres.json"));
+  const CameraSpec& c = scene->camera;
+  auto pool = makeThreadPool(1);
+  Renderer kept(scene);
+  for (int frame = 0; frame < 4; ++frame) {
+    const Vec3 eye = c.eye + Vec3{float(frame % 2), 0, 0};
+    FrameRequest request{*Camera::lookAt(eye, c.target, c.up, c.fovY), {}, 0};
+    request.settings.width = 96;
+    request.settings.height = 64;
+    request.settings.maxDepth = scene->maxDepth;
+    request.settings.screenBounds = frame < 2;
+    request.settings.precompute = frame != 1;
+    FrameBuffers again, fresh;
+    kept.render(request, again, *pool);
+    Renderer(scene).render(request, fresh, *pool);
+    EXPECT_EQ(again.image.pixels, fresh.image.pixels) << "frame " << frame;
+  }
+}
+
+// Scene 1's thousand spheres: a tile's primary packets test only the
+// spheres projected onto it, not those of the BVH leaves their rays cross.
+TEST(Techniques, ScreenBoundsKeepThePictureAndSaveTests) {
+  Rendered on = renderScene("spheres", [](RenderSettings& s) { s.shadows = false; });
+  Rendered off = renderScene("spheres", [](RenderSettings& s) {
+    s.shadows = false;
+    s.screenBounds = false;
+  });
+  EXPECT_LE(fractionOff(on.image, off.image), 0.001);
+  EXPECT_EQ(on.stats.counters.primaryRays, off.stats.counters.primaryRays);
+  EXPECT_LT(on.stats.counters.intersectionTests, off.stats.counters.intersectionTests);
+}
+
+}  // namespace
+}  // namespace paprsek

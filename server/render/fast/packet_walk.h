@@ -1,0 +1,52 @@
+#pragma once
+// The packet walk shared by FastScene's packet queries: the leaves of one
+// part that a packet's active lanes reach.
+
+#include <array>
+
+#include "render/accel/bvh_traverse.h"
+#include "render/accel/wide_traverse.h"
+#include "render/fast/fast_scene_impl.h"
+
+namespace paprsek::fast {
+
+/// The packet for slab tests, in the first active lane's order.
+template <int N>
+SlabPacket<N> slabPacket(const RayPacket<N>& r, vmask<N> active) {
+  SlabPacket<N> p{r.ox, r.oy, r.oz, 1.0f / r.dx, 1.0f / r.dy, 1.0f / r.dz, {}};
+  int lead = stdx::find_first_set(active);
+  p.negative = {r.dx[lead] < 0, r.dy[lead] < 0, r.dz[lead] < 0};
+  return p;
+}
+
+/// 0, 1, ... kTestWholeLimit - 1: the slots of a part tested whole.
+constexpr std::array<uint32_t, kTestWholeLimit> kFirstIndices = [] {
+  std::array<uint32_t, kTestWholeLimit> a{};
+  for (uint32_t i = 0; i < a.size(); ++i) a[i] = i;
+  return a;
+}();
+
+/// Runs `leaf(slots, reach)` over the leaves the active lanes reach: all
+/// primitives at once in a part tested whole, else the wide BVH when the
+/// lanes' directions agree in sign (primary and shadow packets), else the
+/// binary one. The KD-tree has no packet walk: its lanes go one by one.
+template <int N, class LeafFn>
+void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
+  if (part.testWhole) {
+    if (!part.bounded.empty()) leaf(std::span(kFirstIndices.data(), part.bounded.size()), active);
+    return;
+  }
+  const SlabPacket<N> p = slabPacket(r, active);
+  PacketInterval interval;
+  auto prefetch = [&](uint32_t first, uint32_t count) {
+    const char* data = reinterpret_cast<const char*>(&part.packed[first]);
+    for (size_t line = 0; line < count * sizeof(PackedPrimitive); line += 64)
+      __builtin_prefetch(data + line);
+  };
+  if (!part.wide.empty() && packetInterval(p, r.tMin, active, interval))
+    wideTraversePacket(part.wide, p, interval, r.tMin, r.tMax, active, leaf, prefetch);
+  else
+    bvhTraversePacket(part.bvh, p, r.tMin, r.tMax, active, leaf);
+}
+
+}  // namespace paprsek::fast

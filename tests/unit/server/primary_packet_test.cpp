@@ -1,0 +1,99 @@
+// The primary packet query (eye-at-origin kernels, screen-space tile
+// lists, with and without precompute) against the single-ray query.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "render/core/tile.h"
+#include "render/fast/fast_scene.h"
+#include "render/fast/primary_frame.h"
+#include "render/fast/primary_rays.h"
+#include "render/scene/scene_loader.h"
+
+namespace paprsek {
+namespace {
+
+const std::filesystem::path kScenes = std::filesystem::path(PAPRSEK_SOURCE_DIR) / "scenes";
+constexpr int kWidth = 320, kHeight = 240;
+
+struct Mismatches {
+  int lanes = 0, wrong = 0;
+};
+
+/// 4 x 4 pixel packets at random places, each inside one render tile.
+void checkPackets(const FastScene& fast, const Camera& camera, const PrimaryFrame& frame,
+                  Mismatches& m) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> tileX(0, kWidth / kTileSize - 1),
+      tileY(0, kHeight / kTileSize - 1), corner(0, 3);
+  TraceCounters c;
+  for (int block = 0; block < 400; ++block) {
+    const int bx = tileX(rng) * kTileSize + corner(rng) * 4;
+    const int by = tileY(rng) * kTileSize + corner(rng) * 4;
+    const vfloat<16> px([&](int lane) { return float(bx + lane % 4) + 0.5f; });
+    const vfloat<16> py([&](int lane) { return float(by + lane / 4) + 0.5f; });
+    RayPacket<16> packet = primaryRays<16>(camera, px, py, kWidth, kHeight);
+    const PacketFootprint fp{int64_t(frame.tiles.tileAt(bx - bx % kTileSize, by - by % kTileSize)),
+                             float(bx), float(by), float(bx + 4), float(by + 4)};
+    fast.intersectPrimary(packet, vmask<16>(true), frame, fp, c);
+    for (int lane = 0; lane < 16; ++lane) {
+      PrimHit h;
+      const bool found = fast.intersect(packet.ray(lane), 0, h, c);
+      const bool same = found == (packet.prim[lane] != kNoPrimitive) &&
+                        (!found || (h.prim == packet.prim[lane] &&
+                                    std::fabs(h.t - packet.tMax[lane]) <= 1e-4f * h.t));
+      ++m.lanes;
+      m.wrong += !same;
+    }
+  }
+}
+
+class PrimaryPackets : public testing::TestWithParam<const char*> {};
+
+TEST_P(PrimaryPackets, MatchSingleRaysWithEverySwitch) {
+  const Scene scene = loadScene(kScenes / (std::string(GetParam()) + ".json"));
+  const World world(scene, 0.4);
+  const CameraSpec& cs = scene.camera;
+  const Camera camera = *Camera::lookAt(cs.eye, cs.target, cs.up, cs.fovY);
+  for (bool precompute : {true, false}) {
+    const FastScene fast(world, {AccelKind::Bvh, precompute});
+    for (int mode = 0; mode < 4; ++mode) {
+      RenderSettings s;
+      s.width = kWidth, s.height = kHeight;
+      s.precompute = precompute;
+      s.eyeAtOrigin = mode & 1;
+      s.screenBounds = mode & 2;
+      PrimaryFrame frame;
+      fast.preparePrimary(camera, s, frame);
+      Mismatches m;
+      checkPackets(fast, camera, frame, m);
+      EXPECT_LE(m.wrong, m.lanes / 1000)
+          << GetParam() << ": precompute " << precompute << ", eye at origin " << s.eyeAtOrigin
+          << ", screen bounds " << s.screenBounds;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, PrimaryPackets,
+                         testing::Values("spheres", "mirrors", "textured", "csg", "glass", "mesh"),
+                         [](const auto& param) { return std::string(param.param); });
+
+TEST(PrimaryPackets, RaysFromElsewhereTakeTheGeneralPath) {
+  const Scene scene = loadScene(kScenes / "mirrors.json");
+  const World world(scene, 0);
+  const FastScene fast(world, {});
+  const CameraSpec& cs = scene.camera;
+  const Camera camera = *Camera::lookAt(cs.eye, cs.target, cs.up, cs.fovY);
+  const Camera moved = *Camera::lookAt(cs.eye + Vec3{0.5f, 0, 0}, cs.target, cs.up, cs.fovY);
+  RenderSettings s;
+  s.width = kWidth, s.height = kHeight;
+  PrimaryFrame frame;
+  fast.preparePrimary(camera, s, frame);
+  Mismatches m;
+  checkPackets(fast, moved, frame, m);  // the frame was made for another eye
+  EXPECT_EQ(m.wrong, 0);
+}
+
+}  // namespace
+}  // namespace paprsek
