@@ -38,15 +38,26 @@ TEST(WireConvert, FrameSettings) {
 
 TEST(WireConvert, Techniques) {
   RenderSettings r = converted({"tracer=reference", "accel=kdtree", "packet_width=8",
-                                "shadow_cache=true", "shadow_volumes=false"});
+                                "shadow_cache=true", "shadow_volumes=false", "precompute=false",
+                                "eye_at_origin=false", "screen_bounds=false"});
   EXPECT_EQ(r.tracer, TracerKind::Reference);
   EXPECT_EQ(r.accel, AccelKind::KdTree);
   EXPECT_EQ(r.packetWidth, 8);
   EXPECT_TRUE(r.shadowCache);
   EXPECT_FALSE(r.shadowVolumes);
-  RenderSettings back = converted({"tracer=fast", "accel=bvh"});
+  EXPECT_FALSE(r.precompute);
+  EXPECT_FALSE(r.eyeAtOrigin);
+  EXPECT_FALSE(r.screenBounds);
+  RenderSettings back =
+      converted({"tracer=fast", "accel=bvh", "shadow_cache=false", "shadow_volumes=true",
+                 "precompute=true", "eye_at_origin=true", "screen_bounds=true"});
   EXPECT_EQ(back.tracer, TracerKind::Fast);
   EXPECT_EQ(back.accel, AccelKind::Bvh);
+  EXPECT_FALSE(back.shadowCache);
+  EXPECT_TRUE(back.shadowVolumes);
+  EXPECT_TRUE(back.precompute);
+  EXPECT_TRUE(back.eyeAtOrigin);
+  EXPECT_TRUE(back.screenBounds);
 }
 
 TEST(WireConvert, Subsampling) {

@@ -22,14 +22,19 @@ double millisecondsSince(Clock::time_point start) {
 Renderer::Renderer(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {}
 
 void Renderer::prepare(double time, const RenderSettings& settings) {
-  bool moved = !world_ || (scene_->animated() && world_->time() != time);
-  if (moved) world_.emplace(*scene_, time);
+  if (!world_ || (scene_->animated() && world_->time() != time)) {
+    world_.emplace(*scene_, time);
+    ++worldBuilds_;
+  }
   if (settings.tracer != TracerKind::Fast) return;
+  // The world may have moved while another tracer ran: compare against the
+  // world the fast scene was compiled from, not against the last frame.
   FastOptions options{settings.accel, settings.precompute};
-  if (fast_ && !moved && fast_->options() == options) return;
+  if (fast_ && fastWorld_ == worldBuilds_ && fast_->options() == options) return;
   const FastScene* previous = fast_ ? &*fast_ : nullptr;
   FastScene next(*world_, options, previous);
   fast_.emplace(std::move(next));
+  fastWorld_ = worldBuilds_;
   ++fastBuilds_;
 }
 

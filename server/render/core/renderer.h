@@ -51,7 +51,9 @@ class Renderer {
 
   std::shared_ptr<const Scene> scene_;
   std::optional<World> world_;
+  uint64_t worldBuilds_ = 0;  // Worlds made so far: names the current one
   std::optional<FastScene> fast_;
+  uint64_t fastWorld_ = 0;   // the World fast_ was compiled from
   uint64_t fastBuilds_ = 0;  // FastScenes made so far: names the current one
   PrimaryFrame primary_;     // its memory reused from frame to frame
   /// What primary_ was made for: the same again needs no new terms.

@@ -230,3 +230,41 @@ TEST(Techniques, ScreenBoundsKeepThePictureAndSaveTests) {
 
 }  // namespace
 }  // namespace paprsek
+
+namespace paprsek {
+namespace {
+
+// A reference frame moves the world but compiles no fast scene: the next
+// fast frame must not reuse the one compiled for an earlier time.
+TEST(FastTracer, SwitchingTracersMidAnimationKeepsTheFrameTime) {
+  auto scene = std::make_shared<const Scene>(loadScene(kScenes / "mirrors.json"));
+  ASSERT_TRUE(scene->animated());
+  const CameraSpec& c = scene->camera;
+  auto at = [&](double time, TracerKind tracer) {
+    FrameRequest r{*Camera::lookAt(c.eye, c.target, c.up, c.fovY), {}, time};
+    r.settings.width = 80;
+    r.settings.height = 60;
+    r.settings.maxDepth = scene->maxDepth;
+    r.settings.tracer = tracer;
+    return r;
+  };
+  auto pool = makeThreadPool(1);
+  Renderer switching(scene);
+  FrameBuffers out;
+  switching.render(at(0, TracerKind::Fast), out, *pool);
+  for (double time : {1.0, 2.0}) {
+    switching.render(at(time, TracerKind::Reference), out, *pool);
+    switching.render(at(time, TracerKind::Fast), out, *pool);
+    FrameBuffers fresh;
+    Renderer(scene).render(at(time, TracerKind::Fast), fresh, *pool);
+    EXPECT_EQ(out.image.pixels, fresh.image.pixels) << "time " << time;
+  }
+  switching.render(at(3, TracerKind::Reference), out, *pool);
+  switching.render(at(4, TracerKind::Fast), out, *pool);
+  FrameBuffers fresh;
+  Renderer(scene).render(at(4, TracerKind::Fast), fresh, *pool);
+  EXPECT_EQ(out.image.pixels, fresh.image.pixels) << "time 4";
+}
+
+}  // namespace
+}  // namespace paprsek
