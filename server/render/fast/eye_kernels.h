@@ -28,12 +28,7 @@ PAPRSEK_SIMD_INLINE vmask<N> eyeSphereHits(const RayPacket<N>& r, const EyeSpher
   vfloat<N> t0 = q, t1 = s.c / q;
   where(disc == 0, t1) = b;
   where(disc == 0, t0) = b;
-  const vfloat<N> lo = vmin(t0, t1), hi = vmax(t0, t1);
-  const vmask<N> nearOk = lo > r.tMin && lo < r.tMax;
-  const vmask<N> farOk = hi > r.tMin && hi < r.tMax;
-  t = hi;
-  where(nearOk, t) = lo;
-  return hit && (nearOk || farOk);
+  return nearestRoot(r, hit, t0, t1, t);
 }
 
 /// A plane at signed distance `side` = (point - eye).n from the eye: per

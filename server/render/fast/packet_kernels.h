@@ -7,6 +7,19 @@
 
 namespace paprsek::fast {
 
+/// Of a sphere's two roots per lane, the nearer one in (tMin, tMax) into
+/// `t`; returns the lanes of `hit` that have one.
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> nearestRoot(const RayPacket<N>& r, vmask<N> hit, vfloat<N> t0,
+                                         vfloat<N> t1, vfloat<N>& t) {
+  const vfloat<N> lo = vmin(t0, t1), hi = vmax(t0, t1);
+  const vmask<N> nearOk = lo > r.tMin && lo < r.tMax;
+  const vmask<N> farOk = hi > r.tMin && hi < r.tMax;
+  t = hi;
+  where(nearOk, t) = lo;
+  return hit && (nearOk || farOk);
+}
+
 /// Nearest sphere root per lane in (tMin, tMax); returns the lanes that hit.
 /// `radius2`: the radius squared.
 template <int N>
@@ -28,12 +41,7 @@ PAPRSEK_SIMD_INLINE vmask<N> sphereHits(const RayPacket<N>& r, Vec3 center, floa
   vfloat<N> t0 = q / a, t1 = c / q;
   where(disc == 0, t0) = -b / a;
   where(disc == 0, t1) = t0;
-  const vfloat<N> lo = vmin(t0, t1), hi = vmax(t0, t1);
-  const vmask<N> nearOk = lo > r.tMin && lo < r.tMax;
-  const vmask<N> farOk = hi > r.tMin && hi < r.tMax;
-  t = hi;
-  where(nearOk, t) = lo;
-  return hit && (nearOk || farOk);
+  return nearestRoot(r, hit, t0, t1, t);
 }
 
 template <int N>

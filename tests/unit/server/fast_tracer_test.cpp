@@ -31,21 +31,32 @@ double fractionOff(const Image8& a, const Image8& b) {
   return double(off) / double(a.pixels.size() / 3);
 }
 
+/// The scene's own camera at 150x100 and time 1.3, with its recursion depth.
+FrameRequest smallRequest(const Scene& scene) {
+  const CameraSpec& c = scene.camera;
+  FrameRequest request{*Camera::lookAt(c.eye, c.target, c.up, c.fovY), {}, 1.3};
+  request.settings.width = 150;
+  request.settings.height = 100;
+  request.settings.maxDepth = scene.maxDepth;
+  return request;
+}
+
+FrameBuffers referenceFrame(const std::shared_ptr<const Scene>& scene, FrameRequest request,
+                            ThreadPool& pool) {
+  request.settings.tracer = TracerKind::Reference;
+  FrameBuffers reference;
+  Renderer(scene).render(request, reference, pool);
+  return reference;
+}
+
 class FastMatchesReference : public testing::TestWithParam<const char*> {};
 
 TEST_P(FastMatchesReference, OnEveryVariant) {
   auto scene =
       std::make_shared<const Scene>(loadScene(kScenes / (std::string(GetParam()) + ".json")));
-  const CameraSpec& c = scene->camera;
-  FrameRequest request{*Camera::lookAt(c.eye, c.target, c.up, c.fovY), {}, 1.3};
-  request.settings.width = 150;
-  request.settings.height = 100;
-  request.settings.maxDepth = scene->maxDepth;
-  request.settings.tracer = TracerKind::Reference;
+  FrameRequest request = smallRequest(*scene);
   auto pool = makeThreadPool(0);
-  FrameBuffers reference;
-  Renderer(scene).render(request, reference, *pool);
-
+  FrameBuffers reference = referenceFrame(scene, request, *pool);
   request.settings.tracer = TracerKind::Fast;
   for (Variant v : {Variant{1, AccelKind::Bvh, 1}, Variant{4, AccelKind::Bvh, 1},
                     Variant{8, AccelKind::Bvh, 1}, Variant{16, AccelKind::Bvh, 1},
@@ -165,16 +176,9 @@ class SwitchesMatchReference : public testing::TestWithParam<const char*> {};
 TEST_P(SwitchesMatchReference, OnAndOff) {
   auto scene =
       std::make_shared<const Scene>(loadScene(kScenes / (std::string(GetParam()) + ".json")));
-  const CameraSpec& c = scene->camera;
-  FrameRequest request{*Camera::lookAt(c.eye, c.target, c.up, c.fovY), {}, 1.3};
-  request.settings.width = 150;
-  request.settings.height = 100;
-  request.settings.maxDepth = scene->maxDepth;
-  request.settings.tracer = TracerKind::Reference;
+  FrameRequest request = smallRequest(*scene);
   auto pool = makeThreadPool(0);
-  FrameBuffers reference;
-  Renderer(scene).render(request, reference, *pool);
-
+  FrameBuffers reference = referenceFrame(scene, request, *pool);
   request.settings.tracer = TracerKind::Fast;
   for (const Switches& v : kSwitches)
     for (int packetWidth : {16, 8}) {
