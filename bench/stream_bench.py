@@ -111,17 +111,19 @@ def sharing(args):
     frames of different clients rendered concurrently (the default) and one
     at a time (--frames-at-once 1)."""
     size = "640x480"
-    command = lambda port: probe_command(args.build, port, "mirrors", size, "jpeg",
-                                         seconds=args.seconds, rate=args.rate)
+
+    def command(port):
+        return probe_command(args.build, port, "mirrors", size, "jpeg", seconds=args.seconds,
+                             rate=args.rate)
+
     with server(args.build, args.threads) as port:
         alone = run_probes([command(port)])[0]
     out = {"scene": "mirrors", "size": size, "one_fps": alone["fps"]}
     for key, extra in (("four_fps", ()), ("four_fps_one_at_a_time", ("--frames-at-once", "1"))):
         with server(args.build, args.threads, extra) as port:
             out[key] = [r["fps"] for r in run_probes([command(port) for _ in range(4)])]
-    total = lambda key: sum(out[key]) / alone["fps"] if alone["fps"] else 0
-    out["ratio"] = total("four_fps")
-    out["ratio_one_at_a_time"] = total("four_fps_one_at_a_time")
+    for key, ratio in (("four_fps", "ratio"), ("four_fps_one_at_a_time", "ratio_one_at_a_time")):
+        out[ratio] = sum(out[key]) / alone["fps"] if alone["fps"] else 0
     return out
 
 

@@ -92,12 +92,6 @@ TEST(FastTracer, AntiAliasedFramesMatchTheReferenceToo) {
   EXPECT_LE(fractionOff(fast.image, reference.image), 0.001);
 }
 
-}  // namespace
-}  // namespace paprsek
-
-namespace paprsek {
-namespace {
-
 struct Rendered {
   Image8 image;
   FrameStats stats;
@@ -136,12 +130,6 @@ TEST(Techniques, ShadowCacheKeepsThePictureAndSavesTests) {
   EXPECT_LT(on.stats.counters.intersectionTests, off.stats.counters.intersectionTests);
 }
 
-}  // namespace
-}  // namespace paprsek
-
-namespace paprsek {
-namespace {
-
 // Scene 2's lights are inside its room of planes: no wall can shadow them.
 TEST(Techniques, ShadowVolumesKeepThePictureAndSkipTheWalls) {
   Rendered on = renderScene("mirrors", [](RenderSettings&) {});
@@ -152,12 +140,6 @@ TEST(Techniques, ShadowVolumesKeepThePictureAndSkipTheWalls) {
   EXPECT_LT(on.stats.counters.intersectionTests + 4 * on.stats.counters.shadowRays,
             off.stats.counters.intersectionTests);
 }
-
-}  // namespace
-}  // namespace paprsek
-
-namespace paprsek {
-namespace {
 
 /// The per-frame techniques of thesis 3.1.1, 3.1.2 and 3.1.4, each off in turn.
 struct Switches {
@@ -231,12 +213,6 @@ TEST(Techniques, ScreenBoundsKeepThePictureAndSaveTests) {
   EXPECT_EQ(on.stats.counters.primaryRays, off.stats.counters.primaryRays);
   EXPECT_LT(on.stats.counters.intersectionTests, off.stats.counters.intersectionTests);
 }
-
-}  // namespace
-}  // namespace paprsek
-
-namespace paprsek {
-namespace {
 
 // A reference frame moves the world but compiles no fast scene: the next
 // fast frame must not reuse the one compiled for an earlier time.
