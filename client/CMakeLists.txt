@@ -15,7 +15,8 @@ add_library(paprsek_client_core STATIC
   net/recording.cpp
   net/server_link.cpp
   net/tcp_socket.cpp
-  view/grid_draw_list.cpp)
+  view/grid_draw_list.cpp
+  view/traced_layer.cpp)
 target_include_directories(paprsek_client_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paprsek_client_core
   PUBLIC paprsek_common paprsek_grid glm::glm Threads::Threads

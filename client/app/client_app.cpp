@@ -2,12 +2,14 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <utility>
 
 #include "app/stop_signal.h"
 #include "net/clock.h"
+#include "protocol/limits.h"
 #include "protocol/stats.h"
 #include "view/grid_frame_view.h"
 #include "view/jpeg_frame_view.h"
@@ -62,8 +64,13 @@ ClientApp::ClientApp(const ClientOptions& options)
   if (options.record) recorder_.emplace(*options.record);
   if (options.script) script_.emplace(loadInputScript(*options.script));
   showHud_ = options.hud;
-  send({{proto::SettingKey::Width, int64_t(window_.framebufferWidth())},
-        {proto::SettingKey::Height, int64_t(window_.framebufferHeight())}});
+  askForFrameSize(window_.framebufferWidth(), window_.framebufferHeight());
+}
+
+void ClientApp::askForFrameSize(int width, int height) {
+  // Within what the protocol allows: a larger window shows the frame scaled.
+  send({{proto::SettingKey::Width, int64_t(std::min(width, proto::kMaxFrameDimension))},
+        {proto::SettingKey::Height, int64_t(std::min(height, proto::kMaxFrameDimension))}});
 }
 
 ClientApp::~ClientApp() { window_.setHandler(nullptr); }
@@ -219,7 +226,7 @@ void ClientApp::showNewest() {
 }
 
 bool ClientApp::synced() const {
-  if (!shown_) return false;
+  if (!shown_ || resizeDue_) return false;  // a new size is about to be asked for
   const proto::FrameInfo& i = shown_->info;
   const OutgoingState& out = link_.outgoing();
   return i.cameraSequence >= out.cameraSequence() && i.settingsSequence >= out.settingsSequence() &&
@@ -288,8 +295,7 @@ int ClientApp::run() {
     flyFromHeldKeys(std::chrono::duration<double>(now - last).count());
     last = now;
     if (resizeDue_ && now >= resizeAt_) {
-      send({{proto::SettingKey::Width, int64_t(resizeDue_->first)},
-            {proto::SettingKey::Height, int64_t(resizeDue_->second)}});
+      askForFrameSize(resizeDue_->first, resizeDue_->second);
       resizeDue_.reset();
     }
     if (script_) script_->tick(*this);

@@ -51,6 +51,7 @@ class ClientApp final : public InputHandler, public ScriptTarget {
   void lookBy(float yawDeg, float pitchDeg) override;
   void orbitBy(float yawDeg, float pitchDeg) override;
   void setFov(float degrees) override;
+  void resizeWindow(int width, int height) override;
   void changeSetting(const proto::SettingEntry& entry) override;
   void saveScreenshot(const std::string& path) override;
   void quit() override;
@@ -67,6 +68,7 @@ class ClientApp final : public InputHandler, public ScriptTarget {
   void act(Action action);
   void apply(const Change& change);
   void send(const std::vector<proto::SettingEntry>& entries);
+  void askForFrameSize(int width, int height);
   void switchScene(size_t index);
   void cameraChanged();
   void flyFromHeldKeys(double seconds);

@@ -40,6 +40,13 @@ void ClientApp::onResize(int width, int height) {
   resizeAt_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(150);
 }
 
+void ClientApp::resizeWindow(int width, int height) {
+  window_.setSize(width, height);
+  // Due at once, so a script's next wait counts it; onResize brings the
+  // size the window system actually made.
+  onResize(width, height);
+}
+
 void ClientApp::cameraChanged() {
   link_.outgoing().setCamera(camera_.camera(), clientNowUs());
   link_.flush();

@@ -40,6 +40,9 @@ void ScriptRunner::run(const ScriptStep& s, ScriptTarget& target) {
     case Kind::Fov:
       target.setFov(float(s.values[0]));
       break;
+    case Kind::Resize:
+      target.resizeWindow(int(s.values[0]), int(s.values[1]));
+      break;
     case Kind::Set:
       target.changeSetting(proto::parseSettingText(s.text));
       break;
@@ -64,7 +67,10 @@ void ScriptRunner::tick(ScriptTarget& target) {
     ++next_;
     run(step, target);
     // A change takes effect in a later frame: the next wait starts after it.
-    if (step.kind == Kind::Key || step.kind == Kind::Set || step.kind == Kind::Quit) return;
+    // A shot is of the next frame drawn, before any step after it.
+    if (step.kind == Kind::Key || step.kind == Kind::Set || step.kind == Kind::Resize ||
+        step.kind == Kind::Shot || step.kind == Kind::Quit)
+      return;
   }
 }
 

@@ -24,6 +24,7 @@ class ScriptTarget {
   virtual void lookBy(float yawDeg, float pitchDeg) = 0;
   virtual void orbitBy(float yawDeg, float pitchDeg) = 0;
   virtual void setFov(float degrees) = 0;
+  virtual void resizeWindow(int width, int height) = 0;
   virtual void changeSetting(const proto::SettingEntry& entry) = 0;
   virtual void saveScreenshot(const std::string& path) = 0;
   virtual void quit() = 0;

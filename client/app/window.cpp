@@ -132,6 +132,8 @@ void Window::toggleFullscreen() {
     glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
 }
 
+void Window::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
+
 bool Window::keyHeld(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
 bool Window::shiftHeld() const {
   return keyHeld(GLFW_KEY_LEFT_SHIFT) || keyHeld(GLFW_KEY_RIGHT_SHIFT);

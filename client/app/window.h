@@ -35,6 +35,9 @@ class Window {
   void endUi();  // draws the UI over the frame
   void swap();
   void toggleFullscreen();
+  /// Asks for a window of `width x height` (screen coordinates); the
+  /// handler's onResize follows when the window system has made it.
+  void setSize(int width, int height);
   bool keyHeld(int glfwKey) const;
   bool shiftHeld() const;
   int framebufferWidth() const;

@@ -23,8 +23,8 @@ struct StepSyntax {
 constexpr StepSyntax kSyntax[] = {
     {"wait", Kind::Wait, 1},   {"frames", Kind::Frames, 1}, {"synced", Kind::Synced, 0},
     {"key", Kind::Key, -1},    {"move", Kind::Move, 3},     {"look", Kind::Look, 2},
-    {"orbit", Kind::Orbit, 2}, {"fov", Kind::Fov, 1},       {"set", Kind::Set, -1},
-    {"shot", Kind::Shot, -1},  {"quit", Kind::Quit, 0},
+    {"orbit", Kind::Orbit, 2}, {"fov", Kind::Fov, 1},       {"resize", Kind::Resize, 2},
+    {"set", Kind::Set, -1},    {"shot", Kind::Shot, -1},    {"quit", Kind::Quit, 0},
 };
 
 std::vector<std::string> words(const std::string& line) {
@@ -47,6 +47,10 @@ void checkStep(const ScriptStep& s, const std::string& where) {
     throw std::invalid_argument(where + "a count or time must not be negative");
   if (s.kind == Kind::Fov && !(s.values[0] > 0 && s.values[0] < 180))
     throw std::invalid_argument(where + "fov must be in (0, 180) degrees");
+  if (s.kind == Kind::Resize)
+    for (double v : {s.values[0], s.values[1]})
+      if (v != std::floor(v) || v < 1 || v > 4096)
+        throw std::invalid_argument(where + "a window size must be whole pixels in 1..4096");
   if (s.kind == Kind::Set) proto::parseSettingText(s.text);  // throws naming the setting
 }
 

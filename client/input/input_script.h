@@ -10,6 +10,7 @@
 //   look 10 -5        turn: yaw right, pitch up (degrees)
 //   orbit 30 0        circle the pivot ahead (degrees)
 //   fov 45            set the field of view (degrees)
+//   resize 800 600    resize the window (pixels): the server is asked for frames of its size
 //   set shadows=false a protocol setting, by name (docs/PROTOCOL.md)
 //   shot out.png      save the picture shown (without the HUD)
 //   quit
@@ -24,7 +25,7 @@
 namespace paprsek::client {
 
 struct ScriptStep {
-  enum class Kind { Wait, Frames, Synced, Key, Move, Look, Orbit, Fov, Set, Shot, Quit };
+  enum class Kind { Wait, Frames, Synced, Key, Move, Look, Orbit, Fov, Resize, Set, Shot, Quit };
   Kind kind = Kind::Quit;
   double values[3] = {0, 0, 0};
   int key = 0;       // GLFW key, for Key

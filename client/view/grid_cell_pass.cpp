@@ -9,11 +9,6 @@
 namespace paprsek::client {
 namespace {
 
-constexpr int kAtlasShift = 11;  // the atlas's rows hold 2048 traced pixels
-constexpr int kAtlasWidth = 1 << kAtlasShift;
-// The atlas (and every texture here) is RGBA8 even though the pixels are
-// RGB: software rasterisers read four-byte texels on their fast path.
-
 // Texture units.
 constexpr GLint kCellsUnit = 0, kSamplesUnit = 1, kImageUnit = 2;
 
@@ -64,28 +59,19 @@ bool StreamBuffer::write(std::span<const uint8_t> bytes) {
 
 GridCellPass::GridCellPass()
     : interpolated_(compile(shaders::interpolatedCells())),
-      traced_(compile(shaders::tracedCells())),
       corner_(compile(shaders::cornerCells())),
       textured_(compile(shaders::texturedCells())) {
   glGenVertexArrays(1, &vertexArray_);
   cellTexture_ = bufferTexture(cells_, GL_RGBA32UI);
   colorTexture_ = bufferTexture(colors_, GL_RGBA32F);
   texturedTexture_ = bufferTexture(texturedSamples_, GL_RGBA32F);
-  glGenTextures(1, &atlas_);
-  glBindTexture(GL_TEXTURE_2D, atlas_);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kAtlasWidth, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
-  atlasRows_ = 1;
-  glBindTexture(GL_TEXTURE_2D, 0);
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels_);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);
 }
 
 GridCellPass::~GridCellPass() {
-  GLuint textures[4] = {cellTexture_, colorTexture_, texturedTexture_, atlas_};
-  glDeleteTextures(4, textures);
+  GLuint textures[3] = {cellTexture_, colorTexture_, texturedTexture_};
+  glDeleteTextures(3, textures);
   glDeleteVertexArrays(1, &vertexArray_);
 }
 
@@ -100,18 +86,14 @@ std::optional<std::string> GridCellPass::checkLimits(const grid::GridFrame& grid
     return std::to_string(grid.cells.size()) + " cells of " + std::to_string(grid.samples.size()) +
            " samples: more than this GPU's texture buffers (" + std::to_string(maxBufferTexels_) +
            " texels) hold";
-  const size_t pixels = grid.tracedPixels.size() / 3;
-  if ((pixels + kAtlasWidth - 1) / kAtlasWidth > size_t(maxTextureSize_))
-    return std::to_string(pixels) + " traced pixels: more than this GPU's textures hold";
   return std::nullopt;
 }
 
-void GridCellPass::upload(const GridDrawList& list, std::span<const uint8_t> tracedPixels) {
+void GridCellPass::upload(const GridDrawList& list) {
   reserveQuads(list.cells.size());
   cells_.write(bytesOf(list.cells));
   colors_.write(bytesOf(list.colors));
   texturedSamples_.write(bytesOf(list.textured));
-  uploadAtlas(tracedPixels);
 }
 
 void GridCellPass::reserveQuads(size_t cells) {
@@ -130,29 +112,6 @@ void GridCellPass::reserveQuads(size_t cells) {
   glBindVertexArray(0);
 }
 
-void GridCellPass::uploadAtlas(std::span<const uint8_t> tracedPixels) {
-  const size_t pixels = tracedPixels.size() / 3;
-  if (pixels == 0) return;
-  const int fullRows = int(pixels / kAtlasWidth), rest = int(pixels % kAtlasWidth);
-  const int rows = fullRows + (rest > 0);
-  glBindTexture(GL_TEXTURE_2D, atlas_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  if (rows > atlasRows_) {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kAtlasWidth, rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 nullptr);
-    atlasRows_ = rows;
-  }
-  // The pixels as they travelled: whole rows, then the last, shorter one.
-  if (fullRows > 0)
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kAtlasWidth, fullRows, GL_RGB, GL_UNSIGNED_BYTE,
-                    tracedPixels.data());
-  if (rest > 0)
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, fullRows, rest, 1, GL_RGB, GL_UNSIGNED_BYTE,
-                    tracedPixels.data() + size_t(fullRows) * kAtlasWidth * 3);
-  glBindTexture(GL_TEXTURE_2D, 0);
-}
-
 void GridCellPass::drawQuads(const CellRun& run) {
   if (run.count == 0) return;
   // The base vertex makes gl_VertexID count from the run's first cell.
@@ -163,7 +122,6 @@ void GridCellPass::drawQuads(const CellRun& run) {
 void GridCellPass::use(const GlProgram& p, int width, int height) {
   glUseProgram(p.id());
   glUniform2f(p.uniform("imageSize"), float(width), float(height));
-  glUniform1f(p.uniform("imageHeight"), float(height));
   glUniform1i(p.uniform("cells"), kCellsUnit);
 }
 
@@ -182,7 +140,6 @@ void GridCellPass::draw(const GridDrawList& list, int width, int height,
 
 void GridCellPass::drawUntextured(const GridDrawList& list, int width, int height) {
   bindTexture(kSamplesUnit, GL_TEXTURE_BUFFER, colorTexture_);
-  bindTexture(kImageUnit, GL_TEXTURE_2D, atlas_);
   if (list.interpolated.count > 0) {
     use(interpolated_, width, height);
     glUniform1i(interpolated_.uniform("colors"), kSamplesUnit);
@@ -192,12 +149,6 @@ void GridCellPass::drawUntextured(const GridDrawList& list, int width, int heigh
     use(corner_, width, height);
     glUniform1i(corner_.uniform("colors"), kSamplesUnit);
     drawQuads(list.corner);
-  }
-  if (list.traced.count > 0) {
-    use(traced_, width, height);
-    glUniform1i(traced_.uniform("atlas"), kImageUnit);
-    glUniform1i(traced_.uniform("atlasShift"), kAtlasShift);
-    drawQuads(list.traced);
   }
 }
 

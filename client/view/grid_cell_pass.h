@@ -1,7 +1,7 @@
 #pragma once
-// Draws a grid's leaf cells into the bound framebuffer of the traced size:
-// the cell records and the samples as texture buffers, the traced pixels as
-// a patch atlas, and a quad of two triangles per cell from a shared index
+// Draws a grid's leaf cells, but the traced ones (traced_layer.h), into the
+// bound framebuffer of the traced size: the cell records and the samples as
+// texture buffers, and a quad of two triangles per cell from a shared index
 // buffer: a draw per fill, with its own program, and per texture. One draw
 // of many quads, not instances: software rasterisers pay per instance.
 
@@ -44,11 +44,11 @@ class GridCellPass {
   GridCellPass(const GridCellPass&) = delete;
   GridCellPass& operator=(const GridCellPass&) = delete;
 
-  /// Why `grid` cannot be drawn on this GPU (too many cells, samples or
-  /// traced pixels for its limits), or nothing.
+  /// Why `grid` cannot be drawn on this GPU (too many cells or samples for
+  /// its limits), or nothing.
   std::optional<std::string> checkLimits(const grid::GridFrame& grid) const;
-  /// Uploads the frame's cells, samples and traced pixels.
-  void upload(const GridDrawList& list, std::span<const uint8_t> tracedPixels);
+  /// Uploads the frame's cells and samples.
+  void upload(const GridDrawList& list);
   /// Draws them into the bound framebuffer, whose viewport is the traced
   /// image of `width x height`, with the textures of `scene`.
   void draw(const GridDrawList& list, int width, int height, const GridTextures& textures,
@@ -61,17 +61,14 @@ class GridCellPass {
   void drawUntextured(const GridDrawList& list, int width, int height);
   void drawTextured(const GridDrawList& list, int width, int height, const GridTextures& textures,
                     uint16_t scene);
-  void uploadAtlas(std::span<const uint8_t> tracedPixels);
 
-  GlProgram interpolated_, traced_, corner_, textured_;
+  GlProgram interpolated_, corner_, textured_;
   GLuint vertexArray_ = 0;
   StreamBuffer quadIndices_{GL_ELEMENT_ARRAY_BUFFER};
   size_t quadCapacity_ = 0;  // cells the index buffer has quads for
   StreamBuffer cells_{GL_TEXTURE_BUFFER}, colors_{GL_TEXTURE_BUFFER},
       texturedSamples_{GL_TEXTURE_BUFFER};
   GLuint cellTexture_ = 0, colorTexture_ = 0, texturedTexture_ = 0;  // views of them
-  GLuint atlas_ = 0;  // traced pixels, rows of kAtlasWidth
-  int atlasRows_ = 0;
   GLint maxBufferTexels_ = 0, maxTextureSize_ = 0;
 };
 

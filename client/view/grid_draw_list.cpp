@@ -12,15 +12,17 @@ using grid::Cell;
 using grid::CellFill;
 using grid::GridFrame;
 
-CellRecord recordOf(const GridFrame& grid, const Cell& cell, uint32_t traced) {
+CellRecord recordOf(const GridFrame& grid, const Cell& cell) {
   const grid::CellBox b = grid::cellBox(grid, cell);
   CellRecord c;
   c.pixels[0] = uint16_t(b.columns.begin), c.pixels[1] = uint16_t(b.columns.end);
   c.pixels[2] = uint16_t(b.rows.begin), c.pixels[3] = uint16_t(b.rows.end);
-  c.box[0] = b.x0, c.box[1] = b.y0, c.box[2] = b.x1, c.box[3] = b.y1;
+  // The extent as reconstruct.cpp computes it (in float): the shaders need
+  // not subtract it for every fragment.
+  c.box[0] = b.x0, c.box[1] = b.y0, c.box[2] = b.x1 - b.x0, c.box[3] = b.y1 - b.y0;
   std::copy(cell.corners.begin(), cell.corners.end(), c.corners);
   c.fill = uint32_t(cell.fill);
-  c.traced = traced;
+  c.unused = 0;
   return c;
 }
 
@@ -68,13 +70,12 @@ CellRun append(std::vector<CellRecord>& cells, const std::vector<CellRecord>& ru
 
 void buildDrawList(const GridFrame& grid, GridDrawList& list) {
   for (auto& run : list.byFill) run.clear();
-  uint32_t traced = 0;  // traced pixels travel in cell order
   bool anyTextured = false;
   for (const Cell& cell : grid.cells) {
-    CellRecord c = recordOf(grid, cell, traced);
-    const uint32_t pixels = uint32_t((c.pixels[1] - c.pixels[0]) * (c.pixels[3] - c.pixels[2]));
-    if (pixels == 0) continue;  // a cell narrower than a pixel owns none
-    if (cell.fill == CellFill::Traced) traced += pixels;
+    if (cell.fill == CellFill::Traced) continue;  // placed by placeTracedPixels
+    CellRecord c = recordOf(grid, cell);
+    if (c.pixels[0] == c.pixels[1] || c.pixels[2] == c.pixels[3])
+      continue;  // a cell narrower than a pixel owns none
     anyTextured |= cell.fill == CellFill::Textured;
     list.byFill[int(cell.fill)].push_back(c);
   }
@@ -82,10 +83,10 @@ void buildDrawList(const GridFrame& grid, GridDrawList& list) {
   list.groups.clear();
   list.cells.reserve(grid.cells.size());
   list.interpolated = append(list.cells, list.byFill[int(CellFill::Interpolate)]);
-  list.traced = append(list.cells, list.byFill[int(CellFill::Traced)]);
   list.corner = append(list.cells, list.byFill[int(CellFill::Corner)]);
   groupTextured(grid, list.byFill[int(CellFill::Textured)], list);
   packSamples(grid, anyTextured, list);
+  placeTracedPixels(grid, list.traced);
 }
 
 void buildOutlines(const GridFrame& grid, std::vector<OutlineRect>& rects) {

@@ -2,7 +2,7 @@
 // A grid frame turned into what the GPU draws (no OpenGL here): a record
 // per leaf cell with its pixel rectangle and corner samples, the samples'
 // values as flat float arrays, all read by the vertex shader from texture
-// buffers, and the traced cells' pixels as they travel (a patch atlas).
+// buffers, and the traced cells' pixels put in place (traced_layer.h).
 // Cells come in runs of one fill, each drawn by its own shader (a software
 // rasteriser runs every branch of a shader), the textured ones grouped by
 // texture, so each texture is bound once per frame.
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "grid/grid_frame.h"
+#include "view/traced_layer.h"
 
 namespace paprsek::client {
 
@@ -18,8 +19,8 @@ namespace paprsek::client {
 struct CellRecord {
   uint16_t pixels[4];   // columns begin, end, rows begin, end (cell_geometry.h)
   uint32_t fill;        // grid::CellFill
-  uint32_t traced;      // Traced cells: index of the first pixel in the atlas
-  float box[4];         // x0, y0, x1, y1: the cell's corners in image coordinates
+  uint32_t unused;      // keeps the box in a texel of its own
+  float box[4];         // x0, y0, x1 - x0, y1 - y0: the cell in image coordinates
   uint32_t corners[4];  // sample indices, TL TR BL BR
 };
 static_assert(sizeof(CellRecord) == 48);
@@ -44,10 +45,11 @@ static_assert(sizeof(OutlineRect) == 12);
 
 struct GridDrawList {
   std::vector<CellRecord> cells;  // the runs below, one after another
-  CellRun interpolated, traced, corner;
+  CellRun interpolated, corner;
   std::vector<TextureGroup> groups;  // the textured cells, after the others
   std::vector<float> colors;         // 4 per sample: r, g, b, 0
   std::vector<float> textured;  // 8 per sample when any cell is textured: u, v, modulate, add, 0
+  TracedLayer traced;           // the Traced cells, drawn by none of the runs
   std::vector<CellRecord> byFill[grid::kCellFillCount];  // scratch, kept for its storage
 };
 

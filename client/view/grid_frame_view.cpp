@@ -65,7 +65,7 @@ void GridFrameView::present(const ReceivedFrame& frame, FrameCost& cost) {
   cost.decodeMs = frame.decodeMs + msSince(start);
   start = Clock::now();
   buildDrawList(*grid, list_);
-  cells_.upload(list_, grid->tracedPixels);
+  cells_.upload(list_);
   grid_ = std::move(grid);
   scene_ = frame.info.sceneIndex;
   frameWidth_ = frame.info.width, frameHeight_ = frame.info.height;
@@ -88,6 +88,10 @@ void GridFrameView::renderCells() {
   GLint previous = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
   target_.bindForDrawing(grid_->width, grid_->height);
+  const TracedLayer& traced = list_.traced;
+  if (!traced.empty())
+    target_.writeRows(traced.rowsBegin, traced.rowsEnd - traced.rowsBegin,
+                      traced.pixels.data() + size_t(traced.rowsBegin) * size_t(traced.width));
   cells_.draw(list_, grid_->width, grid_->height, textures_, scene_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous));
   cellsDue_ = false;
@@ -111,7 +115,8 @@ void GridFrameView::draw(int fbW, int fbH) {
 
 void GridFrameView::showTraced(const ViewportRect& r) {
   // The traced image blown up by the scale with its top left at the
-  // frame's: the frame crops what the last row and column leave over.
+  // frame's: the frame crops what the last row and column leave over. The
+  // target holds it top row first, hence the flip.
   const int k = grid_->scale, tw = target_.width(), th = target_.height();
   const double sx = double(r.width) / frameWidth_, sy = double(r.height) / frameHeight_;
   const int right = r.x + int(std::lround(tw * k * sx));
@@ -120,7 +125,7 @@ void GridFrameView::showTraced(const ViewportRect& r) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, target_.framebuffer());
   glEnable(GL_SCISSOR_TEST);
   glScissor(r.x, r.y, r.width, r.height);
-  glBlitFramebuffer(0, 0, tw, th, r.x, bottom, right, top, GL_COLOR_BUFFER_BIT,
+  glBlitFramebuffer(0, 0, tw, th, r.x, top, right, bottom, GL_COLOR_BUFFER_BIT,
                     oneToOne ? GL_NEAREST : GL_LINEAR);
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
@@ -130,7 +135,7 @@ Pixels GridFrameView::readTraced() {
   if (!grid_) return {};
   if (cellsDue_) renderCells();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, target_.framebuffer());
-  Pixels p = readFramebuffer(target_.width(), target_.height());
+  Pixels p = readFramebuffer(target_.width(), target_.height(), StoredRows::TopDown);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   return p;
 }

@@ -3,16 +3,17 @@
 namespace paprsek::client::shaders {
 namespace {
 
-// Places the cell's pixel rectangle (image rows top down, so image row 0 is
-// the target's top row). The fragments get what the cell's shader passes,
-// flat: every vertex of a cell computes the same.
+// Places the cell's pixel rectangle with image row 0 at GL's row 0: the
+// target holds the image top row first (offscreen_target.h), and
+// gl_FragCoord is then the pixel centre itself. The fragments get what the
+// cell's shader passes, flat: every vertex of a cell computes the same.
 constexpr const char* kCellVertexCommon = R"(#version 330 core
 uniform usamplerBuffer cells;  // three texels per cell
 uniform vec2 imageSize;
 int cell;
-uvec4 head;    // columns begin | end << 16, rows begin | end << 16, fill, first traced pixel
+uvec4 head;    // columns begin | end << 16, rows begin | end << 16, fill, unused
 uvec4 pixels;  // columns begin, end, rows begin, end
-vec4 box() { return uintBitsToFloat(texelFetch(cells, cell * 3 + 1)); }
+vec4 box() { return uintBitsToFloat(texelFetch(cells, cell * 3 + 1)); }  // x0, y0, width, height
 uvec4 corners() { return texelFetch(cells, cell * 3 + 2); }  // sample indices TL TR BL BR
 // Reads the cell's head and places its quad: each main() begins with it.
 void placeQuad() {
@@ -21,31 +22,30 @@ void placeQuad() {
   pixels = uvec4(head.x & 0xffffu, head.x >> 16, head.y & 0xffffu, head.y >> 16);
   vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
   vec2 p = mix(vec2(pixels.xz), vec2(pixels.yw), corner);
-  gl_Position = vec4(p.x / imageSize.x * 2.0 - 1.0, 1.0 - p.y / imageSize.y * 2.0, 0.0, 1.0);
+  gl_Position = vec4(p / imageSize * 2.0 - 1.0, 0.0, 1.0);
 }
 )";
 
 // fx, fy at the pixel centre and the four bilinear weights, written as
-// reconstruct.cpp writes them; the stored value is clamped and rounded as
-// channelByte does, so the framebuffer's conversion to 8 bits is exact.
+// reconstruct.cpp writes them (the cell's extent comes computed as there).
+// stored() rounds as channelByte does, so the framebuffer's conversion to 8
+// bits is exact; it also clamps what lies above 1, and nothing here is
+// below 0 (colours, lighting and weights are not).
 constexpr const char* kCellFragmentCommon = R"(#version 330 core
-uniform float imageHeight;
 out vec4 color;
-vec2 pixelCentre() { return vec2(gl_FragCoord.x, imageHeight - gl_FragCoord.y); }
-vec4 weights(vec4 box) {
-  vec2 centre = pixelCentre();
-  float fx = (centre.x - box.x) / (box.z - box.x);
-  float fy = (centre.y - box.y) / (box.w - box.y);
-  return vec4((1.0 - fx) * (1.0 - fy), fx * (1.0 - fy), (1.0 - fx) * fy, fx * fy);
+vec4 weights(vec4 box) {  // x0, y0, width, height
+  vec2 f = (gl_FragCoord.xy - box.xy) / box.zw;
+  vec2 g = 1.0 - f;
+  return vec4(g.x * g.y, f.x * g.y, g.x * f.y, f.x * f.y);
 }
-vec4 stored(vec3 c) { return vec4(floor(clamp(c, 0.0, 1.0) * 255.0 + 0.5) / 255.0, 1.0); }
+vec4 stored(vec3 c) { return vec4(floor(c * 255.0 + 0.5) * (1.0 / 255.0), 1.0); }
 )";
 
 // Interpolate: the corner colours and the box, packed in four vec4s (a
 // software rasteriser sets up every input of every triangle).
 constexpr const char* kInterpolatedVertex = R"(
 uniform samplerBuffer colors;  // one texel per sample: r, g, b
-flat out vec4 q0, q1, q2, q3;  // corner colour, then x0, y0, x1, y1
+flat out vec4 q0, q1, q2, q3;  // corner colour, then x0, y0, width, height
 void main() {
   placeQuad();
   vec4 b = box();
@@ -61,28 +61,6 @@ flat in vec4 q0, q1, q2, q3;
 void main() {
   vec4 k = weights(vec4(q0.w, q1.w, q2.w, q3.w));
   color = stored(q0.rgb * k.x + q1.rgb * k.y + q2.rgb * k.z + q3.rgb * k.w);
-})";
-
-// Traced: the cell's own pixels, row by row as they travelled, from the
-// atlas (rows of 2^atlasShift pixels).
-constexpr const char* kTracedVertex = R"(
-flat out int origin;  // the atlas index the cell's pixel (0, 0) would have
-flat out int width;
-void main() {
-  placeQuad();
-  width = int(pixels.y - pixels.x);
-  origin = int(head.w) - int(pixels.z) * width - int(pixels.x);
-})";
-
-constexpr const char* kTracedFragment = R"(
-flat in int origin;
-flat in int width;
-uniform sampler2D atlas;
-uniform int atlasShift;
-void main() {
-  ivec2 pixel = ivec2(pixelCentre());
-  int i = origin + pixel.y * width + pixel.x;
-  color = vec4(texelFetch(atlas, ivec2(i & ((1 << atlasShift) - 1), i >> atlasShift), 0).rgb, 1.0);
 })";
 
 // Corner: the top-left corner's colour.
@@ -172,7 +150,6 @@ ProgramSource cellProgram(const char* vertexBody, const char* fragmentBody) {
 ProgramSource interpolatedCells() {
   return cellProgram(kInterpolatedVertex, kInterpolatedFragment);
 }
-ProgramSource tracedCells() { return cellProgram(kTracedVertex, kTracedFragment); }
 ProgramSource cornerCells() { return cellProgram(kCornerVertex, kCornerFragment); }
 ProgramSource texturedCells() { return cellProgram(kTexturedVertex, kTexturedFragment); }
 ProgramSource outlines() { return {kOutlineVertex, kOutlineFragment}; }

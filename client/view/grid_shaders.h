@@ -15,7 +15,6 @@ struct ProgramSource {
 };
 
 ProgramSource interpolatedCells();
-ProgramSource tracedCells();  // from the patch atlas
 ProgramSource cornerCells();
 ProgramSource texturedCells();  // of one texture
 /// The grid overlay's rectangles, in displayed-frame pixels.

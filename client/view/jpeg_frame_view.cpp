@@ -6,12 +6,12 @@ namespace paprsek::client {
 namespace {
 
 // A full-screen triangle pair from the vertex id alone (no vertex buffer);
-// the texture holds the picture bottom up, as OpenGL counts rows.
+// the texture holds the picture top row first (texture_stream.h).
 constexpr const char* kVertex = R"(#version 330 core
 out vec2 uv;
 void main() {
   vec2 corner = vec2(float((gl_VertexID & 1) != 0), float((gl_VertexID & 2) != 0));
-  uv = corner;
+  uv = vec2(corner.x, 1.0 - corner.y);
   gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
 })";
 
@@ -48,7 +48,7 @@ void JpegFrameView::present(const ReceivedFrame& frame, FrameCost& cost) {
   }
   std::span<uint8_t> pixels = stream_.map(info.width, info.height);
   try {
-    decoder_.decode(frame.payload, info.width, info.height, pixels, RowOrder::BottomUp);
+    decoder_.decode(frame.payload, info.width, info.height, pixels, RowOrder::TopDown);
   } catch (const JpegRejected& e) {
     stream_.unmap(false);
     throw FrameRejected("frame " + std::to_string(info.number) + ": " + e.what());
@@ -77,11 +77,12 @@ void JpegFrameView::draw(int fbW, int fbH) {
 }
 
 void JpegFrameView::blit(const ViewportRect& r) {
-  // One to one: a copy, cheaper than shading every pixel (software GL).
+  // One to one: a copy, cheaper than shading every pixel (software GL),
+  // flipped because the texture holds the picture top row first.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, readFramebuffer_);
   glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
                          stream_.texture(), 0);
-  glBlitFramebuffer(0, 0, r.width, r.height, r.x, r.y, r.x + r.width, r.y + r.height,
+  glBlitFramebuffer(0, 0, r.width, r.height, r.x, r.y + r.height, r.x + r.width, r.y,
                     GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
 }

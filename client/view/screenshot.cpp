@@ -9,10 +9,11 @@
 
 namespace paprsek::client {
 
-Pixels readFramebuffer(int width, int height) {
+Pixels readFramebuffer(int width, int height, StoredRows stored) {
   Pixels p{width, height, std::vector<uint8_t>(size_t(width) * size_t(height) * 3)};
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, p.rgb.data());
+  if (stored == StoredRows::TopDown) return p;
   // OpenGL's rows run bottom to top.
   size_t row = size_t(width) * 3;
   std::vector<uint8_t> swap(row);

@@ -12,9 +12,13 @@ struct Pixels {
   std::vector<uint8_t> rgb;  // rows top to bottom
 };
 
+/// How a framebuffer holds its picture: in GL's order (the window), or top
+/// row first (the grid view's target).
+enum class StoredRows { BottomUp, TopDown };
+
 /// The current read framebuffer's pixels (call before the HUD is drawn to
 /// keep it out of the picture).
-Pixels readFramebuffer(int width, int height);
+Pixels readFramebuffer(int width, int height, StoredRows stored = StoredRows::BottomUp);
 
 /// Throws std::runtime_error naming the file when it cannot be written.
 void savePng(const std::filesystem::path& path, const Pixels& pixels);

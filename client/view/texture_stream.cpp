@@ -48,7 +48,8 @@ void TextureStream::unmap(bool upload) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     if (mappedWidth_ != width_ || mappedHeight_ != height_) {
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, mappedWidth_, mappedHeight_, 0, GL_BGRA,
+      // Unsized GL_RGBA lets the driver store the BGRA the data names.
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, mappedWidth_, mappedHeight_, 0, GL_BGRA,
                    GL_UNSIGNED_BYTE, nullptr);
       width_ = mappedWidth_, height_ = mappedHeight_;
     }

@@ -2,7 +2,10 @@
 // Streams pictures into one texture through two pixel buffer objects: the
 // decoder writes straight into a mapped buffer, which is then copied into
 // the texture by the driver (asynchronously where the driver can), while
-// the other buffer may still be in use by the previous upload.
+// the other buffer may still be in use by the previous upload. The texture
+// keeps the BGRA it is given and the picture top row first, the layout of
+// a window's back buffer: the upload and a one-to-one blit (flipped in GL's
+// coordinates) are then plain copies, not a conversion of every pixel.
 
 #include <epoxy/gl.h>
 
@@ -18,7 +21,7 @@ class TextureStream {
   TextureStream(const TextureStream&) = delete;
   TextureStream& operator=(const TextureStream&) = delete;
 
-  /// A buffer for one width x height BGRA picture, rows bottom up.
+  /// A buffer for one width x height BGRA picture, rows top down.
   std::span<uint8_t> map(int width, int height);
   /// Unmaps the buffer; when `upload`, the texture takes its picture.
   void unmap(bool upload);

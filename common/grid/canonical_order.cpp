@@ -1,5 +1,6 @@
 #include "grid/canonical_order.h"
 
+#include <algorithm>
 #include <string>
 
 #include "grid/grid_codec.h"
@@ -20,7 +21,11 @@ struct TreeNode {
 /// base cells in row order.
 class Tree {
  public:
-  explicit Tree(const GridFrame& g) : g_(g) {
+  /// `leaves`: how many leaves to make room for (a tree of n leaves over
+  /// b base cells has (n - b) / 3 splits, four nodes each).
+  Tree(const GridFrame& g, size_t leaves) : g_(g) {
+    const size_t base = size_t(g.baseWidth) * size_t(g.baseHeight);
+    nodes_.reserve(base + (leaves > base ? (leaves - base) / 3 * 4 : 0));
     const uint32_t span = g.cellSpan(0);
     for (uint32_t j = 0; j < uint32_t(g.baseHeight); ++j)
       for (uint32_t i = 0; i < uint32_t(g.baseWidth); ++i)
@@ -40,7 +45,12 @@ class Tree {
   size_t assignCorners(std::vector<Predictor>* predictors = nullptr) {
     const uint32_t bw = uint32_t(g_.baseWidth), bh = uint32_t(g_.baseHeight);
     uint32_t next = (bw + 1) * (bh + 1);
-    if (predictors) basePredictors(*predictors);
+    if (predictors) {
+      // A split makes five points at most (edge midpoints may be shared).
+      const size_t splits = (nodes_.size() - size_t(bw) * size_t(bh)) / 4;
+      predictors->reserve(next + 5 * splits);
+      basePredictors(*predictors);
+    }
     auto made = [&](uint32_t sample, Predictor::Kind kind, std::array<uint32_t, 4> from) {
       if (predictors && sample == predictors->size()) predictors->push_back({kind, from});
     };
@@ -53,7 +63,11 @@ class Tree {
       }
     LatticeIndex shared;
     while (!level.empty()) {
-      shared.reset(level.size(), std::max(0, g_.depth - nodes_[level[0]].level - 1));
+      // Up to four shared points per split: a table sized for them keeps
+      // its probe runs short.
+      size_t splits = 0;
+      for (uint32_t n : level) splits += nodes_[n].firstChild >= 0;
+      shared.reset(4 * splits, std::max(0, g_.depth - nodes_[level[0]].level - 1));
       for (uint32_t n : level) {
         const TreeNode& p = nodes_[n];
         if (p.firstChild < 0) continue;
@@ -101,6 +115,7 @@ class Tree {
   /// The leaves in cell order (base cells in row order, preorder within).
   std::vector<Cell> leaves() const {
     std::vector<Cell> out;
+    out.reserve(nodes_.size() - (nodes_.size() - size_t(g_.baseWidth) * size_t(g_.baseHeight)) / 4);
     for (size_t b = 0; b < size_t(g_.baseWidth) * size_t(g_.baseHeight); ++b) emit(b, out);
     return out;
   }
@@ -123,7 +138,7 @@ class Tree {
 
 /// Rebuilds the tree of valid cells (they tile it in preorder).
 Tree treeOfCells(const GridFrame& g) {
-  Tree tree(g);
+  Tree tree(g, g.cells.size());
   size_t next = 0;
   auto build = [&](auto&& self, size_t n) -> void {
     const Cell& c = g.cells[next];
@@ -181,7 +196,8 @@ std::vector<uint8_t> encodeStructure(const GridFrame& g) {
 
 size_t decodeStructure(std::span<const uint8_t> bits, GridFrame& g, size_t maxCells,
                        std::vector<Predictor>* predictors) {
-  Tree tree(g);
+  // A leaf takes three bits at least: room for no more than the bits hold.
+  Tree tree(g, std::min(maxCells, bits.size() * 8 / 3));
   BitReader in(bits);
   size_t leaves = 0;
   auto walk = [&](auto&& self, size_t n) -> void {

@@ -47,7 +47,7 @@ class Reader {
  public:
   explicit Reader(std::span<const uint8_t> in) : in_(in) {}
   uint8_t u8() {
-    need(1, "a byte");
+    if (at_ == in_.size()) truncated("a byte");
     return in_[at_++];
   }
   uint16_t u16() { return uint16_t(u8() | u8() << 8); }
@@ -66,16 +66,16 @@ class Reader {
     return int64_t(v >> 1) ^ -int64_t(v & 1);
   }
   void bytes(size_t n, std::vector<uint8_t>& out) {
-    need(n, std::to_string(n) + " pixel bytes");
+    if (in_.size() - at_ < n) truncated(std::to_string(n) + " pixel bytes");
     out.assign(in_.begin() + ptrdiff_t(at_), in_.begin() + ptrdiff_t(at_ + n));
     at_ += n;
   }
   size_t left() const { return in_.size() - at_; }
 
  private:
-  void need(size_t n, const std::string& what) const {
-    if (in_.size() - at_ < n)
-      throw GridCodecError("grid: truncated at byte " + std::to_string(at_) + ", expected " + what);
+  // The message is made only on failure: u8() runs for every byte.
+  [[noreturn]] void truncated(const std::string& what) const {
+    throw GridCodecError("grid: truncated at byte " + std::to_string(at_) + ", expected " + what);
   }
   std::span<const uint8_t> in_;
   size_t at_ = 0;
@@ -97,16 +97,17 @@ void writeValues(Writer& w, const SamplePrediction& prediction, std::vector<int6
                   [&](size_t i, int64_t predicted) { w.signedDelta(values[i] - predicted); });
 }
 
-std::vector<int64_t> readValues(Reader& r, const SamplePrediction& prediction, size_t n, int64_t lo,
-                                int64_t hi, const char* what) {
-  std::vector<int64_t> values(n, 0);
+/// One value per sample into `values` (zero where absent), reusing its
+/// storage: a grid has one such array per coded field.
+void readValues(Reader& r, const SamplePrediction& prediction, int64_t lo, int64_t hi,
+                const char* what, std::vector<int64_t>& values) {
+  std::fill(values.begin(), values.end(), 0);
   prediction.walk(values, [&](size_t i, int64_t predicted) {
     values[i] = predicted + r.signedDelta();
     if (values[i] < lo || values[i] > hi)
       throw GridCodecError(std::string("grid: ") + what + " of sample " + std::to_string(i) +
                            " is out of range");
   });
-  return values;
 }
 
 constexpr float Rgb::*kChannels[3] = {&Rgb::r, &Rgb::g, &Rgb::b};
@@ -119,10 +120,9 @@ void writeColors(Writer& w, const SamplePrediction& prediction, const std::vecto
 }
 
 void readColors(Reader& r, const SamplePrediction& prediction, std::vector<Sample>& samples,
-                Rgb Sample::*field) {
+                Rgb Sample::*field, std::vector<int64_t>& values) {
   for (float Rgb::*channel : kChannels) {
-    const std::vector<int64_t> values =
-        readValues(r, prediction, samples.size(), 0, kMaxFixedColor, "a colour");
+    readValues(r, prediction, 0, kMaxFixedColor, "a colour", values);
     for (size_t i = 0; i < samples.size(); ++i)
       samples[i].*field.*channel = fromFixed(uint16_t(values[i]));
   }
@@ -206,24 +206,26 @@ GridFrame decodeGrid(std::span<const uint8_t> bytes) {
                          std::to_string(made) + " and " + std::to_string(g.cells.size()));
   g.samples.resize(samples);
   std::vector<bool> all(samples, true), textured(samples);
-  const SamplePrediction everyOne(predictors, all), texturedOnly(predictors, textured);
-  readColors(r, everyOne, g.samples, &Sample::color);
+  const SamplePrediction everyOne(predictors, all);
+  std::vector<int64_t> values(samples);
+  readColors(r, everyOne, g.samples, &Sample::color, values);
   std::vector<uint8_t> flags;
   r.bytes((samples + 7) / 8, flags);
   for (size_t i = 0; i < samples; ++i) textured[i] = flags[i / 8] & (1u << (i % 8));
-  const auto texture = readValues(r, texturedOnly, samples, 0, 0x7fffffff, "the texture index");
-  const auto u = readValues(r, texturedOnly, samples, -kMaxFixedCoordinate, kMaxFixedCoordinate,
-                            "a texture coordinate");
-  const auto v = readValues(r, texturedOnly, samples, -kMaxFixedCoordinate, kMaxFixedCoordinate,
-                            "a texture coordinate");
-  for (size_t i = 0; i < samples; ++i) {
-    if (!textured[i]) continue;
-    Sample& s = g.samples[i];
-    s.texture = int32_t(texture[i]);
-    s.u = float(u[i]) / kCoordinateScale, s.v = float(v[i]) / kCoordinateScale;
-  }
-  readColors(r, texturedOnly, g.samples, &Sample::modulate);
-  readColors(r, texturedOnly, g.samples, &Sample::add);
+  const SamplePrediction texturedOnly(predictors, textured);
+  readValues(r, texturedOnly, 0, 0x7fffffff, "the texture index", values);
+  for (size_t i = 0; i < samples; ++i)
+    if (textured[i]) g.samples[i].texture = int32_t(values[i]);
+  readValues(r, texturedOnly, -kMaxFixedCoordinate, kMaxFixedCoordinate, "a texture coordinate",
+             values);
+  for (size_t i = 0; i < samples; ++i)
+    if (textured[i]) g.samples[i].u = float(values[i]) / kCoordinateScale;
+  readValues(r, texturedOnly, -kMaxFixedCoordinate, kMaxFixedCoordinate, "a texture coordinate",
+             values);
+  for (size_t i = 0; i < samples; ++i)
+    if (textured[i]) g.samples[i].v = float(values[i]) / kCoordinateScale;
+  readColors(r, texturedOnly, g.samples, &Sample::modulate, values);
+  readColors(r, texturedOnly, g.samples, &Sample::add, values);
   r.bytes(traced, g.tracedPixels);
   if (r.left() != 0) throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
   if (auto error = validate(g)) throw GridCodecError("grid: " + *error);

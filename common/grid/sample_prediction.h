@@ -17,29 +17,44 @@ namespace paprsek::grid {
 /// Predicts sample i's value from the values of earlier samples. Samples
 /// that do not carry the value (`present` false, such as untextured ones
 /// for texture coordinates) are skipped; a predictor that names one of
-/// them falls back to the last value that was present.
+/// them falls back to the last value that was present. `present` must not
+/// change while the prediction is in use.
 class SamplePrediction {
  public:
   SamplePrediction(const std::vector<Predictor>& predictors, const std::vector<bool>& present)
-      : predictors_(predictors), present_(present) {}
+      : predictors_(predictors),
+        present_(present),
+        allPresent_(std::find(present.begin(), present.end(), false) == present.end()) {}
 
   /// Calls code(i, prediction) for every present sample in order; code
   /// reads or writes values[i]. values has one entry per sample.
   template <class Code>
   void walk(std::vector<int64_t>& values, Code&& code) const {
+    // Every sample carries a colour: that walk needs no presence tests.
+    if (allPresent_) return walkPresent<true>(values, code);
+    walkPresent<false>(values, code);
+  }
+
+ private:
+  template <bool kAll, class Code>
+  void walkPresent(std::vector<int64_t>& values, Code& code) const {
     int64_t last = 0;
     for (size_t i = 0; i < values.size(); ++i) {
-      if (!present_[i]) continue;
-      code(i, predict(predictors_[i], values, last));
+      if (!kAll && !present_[i]) continue;
+      const Predictor& p = predictors_[i];
+      code(i, kAll || parentsPresent(p) ? predict(p, values, last) : last);
       last = values[i];
     }
   }
 
- private:
-  int64_t predict(const Predictor& p, const std::vector<int64_t>& v, int64_t last) const {
-    constexpr int kParents[] = {0, 1, 3, 2, 4};  // by Predictor::Kind
+  bool parentsPresent(const Predictor& p) const {
+    static constexpr int kParents[] = {0, 1, 3, 2, 4};  // by Predictor::Kind
     for (int k = 0; k < kParents[p.kind]; ++k)
-      if (!present_[p.from[size_t(k)]]) return last;
+      if (!present_[p.from[size_t(k)]]) return false;
+    return true;
+  }
+
+  static int64_t predict(const Predictor& p, const std::vector<int64_t>& v, int64_t last) {
     const auto at = [&](int k) { return v[p.from[size_t(k)]]; };
     switch (p.kind) {
       case Predictor::None:
@@ -65,6 +80,7 @@ class SamplePrediction {
 
   const std::vector<Predictor>& predictors_;
   const std::vector<bool>& present_;
+  bool allPresent_;
 };
 
 }  // namespace paprsek::grid

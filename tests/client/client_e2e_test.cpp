@@ -71,6 +71,39 @@ TEST(ClientEndToEnd, GridModeShowsATexturedSceneWithItsTextures) {
   EXPECT_GE(db, 30.0);
 }
 
+TEST(ClientEndToEnd, AResizedWindowGetsFramesOfItsNewSizeFillingIt) {
+  // 320x240 to 400x200 (another aspect ratio: an old frame would show
+  // letterboxed), in JPEG and then in grid mode.
+  VirtualDisplay display;
+  TestServer server;
+  std::string dir = tempDir("resize");
+  writeFile(dir + "/s.txt", std::string(kQuiet) + "synced\nresize 400 200\nsynced\nshot " + dir +
+                                "/jpeg.png\nkey Tab\nsynced\nshot " + dir + "/grid.png\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ASSERT_EQ(client.finish(), 0) << client.log();
+  const auto& lines = client.lines();
+  const int asked = findLine(lines, "sent width=400 height=200");
+  ASSERT_GE(asked, 0) << client.log();
+  EXPECT_GT(findLine(lines, "mode=jpeg scene=1 kind=draft size=400x200", asked), asked)
+      << client.log();
+  EXPECT_GT(findLine(lines, "mode=grid scene=1 kind=draft size=400x200", asked), asked)
+      << client.log();
+  EXPECT_EQ(findLine(lines, "error "), -1) << client.log();
+  ChildProcess render(PAPRSEK_RENDER_BIN, {PAPRSEK_SOURCE_DIR "/scenes/mirrors.json", "-o",
+                                           dir + "/reference.png", "--size", "400x200"});
+  ASSERT_EQ(render.wait(Millis(60000)), 0) << render.stderrText();
+  const Image8 reference = readImage(dir + "/reference.png");
+  for (const char* mode : {"jpeg", "grid"}) {
+    const Image8 shot = readImage(dir + "/" + mode + ".png");
+    EXPECT_EQ(shot.width, 400) << mode;
+    EXPECT_EQ(shot.height, 200) << mode;
+    const double db = psnr(shot, reference);  // the whole window: no bars, no stretched old frame
+    std::cout << "resized window, " << mode << ": PSNR " << db << " dB\n";
+    RecordProperty(std::string("psnr_db ") + mode, std::to_string(db));
+    EXPECT_GE(db, 30.0) << mode;
+  }
+}
+
 TEST(ClientEndToEnd, SceneTextureRefinementAndModeKeysTakeEffect) {
   VirtualDisplay display;
   TestServer server;

@@ -91,9 +91,9 @@ TEST(CameraController, ZoomNarrowsTheViewWithinLimits) {
 TEST(InputScript, ParsesEveryStep) {
   auto steps = parseInputScript(
       "# a comment\nwait 0.5\nframes 3\nsynced\nkey M\nmove 0 0 1.5\nlook 10 -5\n"
-      "orbit 30 0\nfov 45\nset shadows=false\nshot out.png\nquit\n",
+      "orbit 30 0\nfov 45\nset shadows=false\nshot out.png\nresize 800 600\nquit\n",
       "s.txt");
-  ASSERT_EQ(steps.size(), 11u);
+  ASSERT_EQ(steps.size(), 12u);
   EXPECT_EQ(steps[0].kind, ScriptStep::Kind::Wait);
   EXPECT_EQ(steps[0].values[0], 0.5);
   EXPECT_EQ(steps[3].key, GLFW_KEY_M);
@@ -101,6 +101,9 @@ TEST(InputScript, ParsesEveryStep) {
   EXPECT_EQ(steps[8].text, "shadows=false");
   EXPECT_EQ(steps[9].text, "out.png");
   EXPECT_EQ(steps[9].line, 11);
+  EXPECT_EQ(steps[10].kind, ScriptStep::Kind::Resize);
+  EXPECT_EQ(steps[10].values[0], 800);
+  EXPECT_EQ(steps[10].values[1], 600);
 }
 
 std::string scriptError(const char* text) {
@@ -118,6 +121,8 @@ TEST(InputScript, ErrorsNameTheLineAndTheProblem) {
   EXPECT_EQ(scriptError("move 1 2\n"), "s.txt:1: 'move' takes 3 numbers, got 2");
   EXPECT_EQ(scriptError("wait soon\n"), "s.txt:1: 'soon' is not a number");
   EXPECT_EQ(scriptError("fov 0\n"), "s.txt:1: fov must be in (0, 180) degrees");
+  EXPECT_EQ(scriptError("resize 800 0.5\n"),
+            "s.txt:1: a window size must be whole pixels in 1..4096");
   EXPECT_EQ(scriptError("set warp=9\n").rfind("s.txt:1: ", 0), 0u);
 }
 
