@@ -21,37 +21,11 @@ Unavailable missing(std::string_view what, std::string_view name) {
 }  // namespace
 
 SettingsModel::SettingsModel() {
-  // A new session's defaults (docs/PROTOCOL.md), for the settings this
-  // protocol table has.
-  proto::SessionSettings d;
-  auto known = [&](std::string_view name, proto::Value v) {
-    if (const proto::SettingInfo* info = proto::findSetting(name)) values_[uint16_t(info->key)] = v;
-  };
-  known("width", int64_t(d.width));
-  known("height", int64_t(d.height));
-  known("max_depth", int64_t(-1));
-  known("samples_per_axis", int64_t(d.samplesPerAxis));
-  known("shadows", d.shadows);
-  known("textures", d.textures);
-  known("scale", int64_t(d.scale));
-  known("tracer", int64_t(d.tracer));
-  known("accel", int64_t(d.accel));
-  known("packet_width", int64_t(d.packetWidth));
-  known("shadow_cache", d.shadowCache);
-  known("shadow_volumes", d.shadowVolumes);
-  known("subsample", d.subsample);
-  known(kGridWidth, int64_t(d.gridWidth));
-  known(kGridHeight, int64_t(d.gridHeight));
-  known(kGridDepth, int64_t(d.gridDepth));
-  known("fill", int64_t(d.fill));
-  known("edge", int64_t(d.edge));
-  known("edge_corner_objects_only", d.edgeCornerObjectsOnly);
-  known("contrast", d.contrast);
-  known("stream_mode", int64_t(d.streamMode));
-  known("jpeg_quality", int64_t(d.jpegQuality));
-  known("refinement", d.refinement);
-  known("refine_delay_ms", int64_t(d.refineDelayMs));
-  known("animation_paused", d.animationPaused);
+  // A new session's defaults (docs/PROTOCOL.md), read through the
+  // protocol's table so every setting it carries has one.
+  const proto::SessionSettings defaults;
+  for (const proto::SettingInfo& info : proto::settingTable())
+    if (std::optional<proto::Value> v = info.read(defaults)) values_[uint16_t(info.key)] = *v;
 }
 
 void SettingsModel::apply(const std::vector<SettingEntry>& entries) {

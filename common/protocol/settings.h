@@ -121,6 +121,9 @@ struct SettingInfo {
   /// Stores a validated value into the session's settings (nothing for
   /// actions such as animation_time, which are not state).
   void (*apply)(SessionSettings&, const Value&);
+  /// The setting's value in the session's settings, as it travels;
+  /// nothing for actions.
+  std::optional<Value> (*read)(const SessionSettings&);
 };
 
 std::span<const SettingInfo> settingTable();

@@ -76,5 +76,18 @@ TEST(SettingsModel, UndoRestoresWhatARefusedChangeReplaced) {
   EXPECT_EQ(m.intValue("jpeg_quality"), 85);
 }
 
+TEST(SettingsModel, KnowsTheSessionDefaultOfEverySettingTheProtocolCarries) {
+  SettingsModel m;
+  for (const proto::SettingInfo& info : proto::settingTable())
+    EXPECT_EQ(m.values().count(uint16_t(info.key)), info.key == SettingKey::AnimationTime ? 0u : 1u)
+        << info.name;
+  EXPECT_TRUE(m.boolValue("precompute", false));
+  EXPECT_TRUE(m.boolValue("eye_at_origin", false));
+  EXPECT_TRUE(m.boolValue("screen_bounds", false));
+  EXPECT_TRUE(m.boolValue("shadow_volumes", false));
+  EXPECT_FALSE(m.boolValue("shadow_cache", true));
+  EXPECT_EQ(m.intValue("max_depth"), -1);
+}
+
 }  // namespace
 }  // namespace paprsek::client

@@ -209,6 +209,23 @@ TEST(Settings, AnimationTimeIsAnActionNotState) {
   SessionSettings s;
   applySetting(s, {SettingKey::AnimationTime, 3.0});
   EXPECT_EQ(s, SessionSettings{});
+  EXPECT_FALSE(findSetting(uint16_t(SettingKey::AnimationTime))->read(s));
+}
+
+TEST(Settings, EveryStateSettingReadsBackWhatWasApplied) {
+  for (const SettingInfo& info : settingTable()) {
+    if (info.key == SettingKey::AnimationTime) continue;
+    std::vector<Value> values;
+    if (info.type == ValueType::Bool) values = {false, true};
+    if (info.type == ValueType::Int) values = {int64_t(info.min), int64_t(info.max)};
+    if (info.type == ValueType::Float) values = {info.min, info.max};
+    for (const Value& v : values) {
+      SessionSettings s;
+      info.apply(s, v);
+      EXPECT_EQ(info.read(s), v) << info.name;
+    }
+  }
+  EXPECT_EQ(findSetting("max_depth")->read(SessionSettings{}), Value(int64_t(-1)));  // the scene's
 }
 
 TEST(Settings, ParseText) {
