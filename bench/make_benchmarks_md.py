@@ -405,7 +405,7 @@ def page(report, plots, remark, stream=None):
                        "original lights' total intensity shared out).", lights_plot),
         accel_section(report, plots),
         objects_section(report, plots),
-        stream_section(stream),
+        stream_section(stream and dict(stream, command=shown_command(stream["command"]))),
     ]
     return "".join(parts)
 

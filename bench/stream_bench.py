@@ -107,24 +107,34 @@ def bytes_by_scene(args):
 
 
 def sharing(args):
-    """Aggregate delivered pixel rate of four probes against one alone, with
-    frames of different clients rendered concurrently (the default) and one
-    at a time (--frames-at-once 1)."""
+    """Aggregate delivered pixel rate of four probes against one alone: with
+    the server's default number of frames rendered at once (two per render
+    thread), with one per thread, and with one at a time. The set-ups take
+    turns for --rounds rounds and each is the median of its rounds: the
+    machine's speed drifts by more than the differences measured."""
     size = "640x480"
 
     def command(port):
         return probe_command(args.build, port, "mirrors", size, "jpeg", seconds=args.seconds,
                              rate=args.rate)
 
-    with server(args.build, args.threads) as port:
-        alone = run_probes([command(port)])[0]
-    out = {"scene": "mirrors", "size": size, "one_fps": alone["fps"]}
-    for key, extra in (("four_fps", ()), ("four_fps_one_at_a_time", ("--frames-at-once", "1"))):
-        with server(args.build, args.threads, extra) as port:
-            out[key] = [r["fps"] for r in run_probes([command(port) for _ in range(4)])]
-    for key, ratio in (("four_fps", "ratio"), ("four_fps_one_at_a_time", "ratio_one_at_a_time")):
-        out[ratio] = sum(out[key]) / alone["fps"] if alone["fps"] else 0
-    return out
+    setups = {"one": (1, ()), "four": (4, ()),
+              "four, one frame per render thread": (4, ("--frames-at-once", str(args.threads))),
+              "four, one frame at a time": (4, ("--frames-at-once", "1"))}
+    rounds = {key: [] for key in setups}
+    for _ in range(args.rounds):
+        for key, (probes, extra) in setups.items():
+            with server(args.build, args.threads, extra) as port:
+                rounds[key].append([r["fps"] for r in run_probes([command(port)] * probes)])
+    # Each set-up's round with the median aggregate rate.
+    median = {key: sorted(rs, key=sum)[len(rs) // 2] for key, rs in rounds.items()}
+    one = sum(median["one"])
+    return {"scene": "mirrors", "size": size, "rounds": args.rounds,
+            "one_fps": one, "four_fps": median["four"],
+            "ratio": sum(median["four"]) / one if one else 0,
+            "variant_ratios": {key: sum(median[key]) / one if one else 0
+                               for key in setups if key.startswith("four, ")},
+            "aggregate_fps_by_round": {key: [sum(r) for r in rs] for key, rs in rounds.items()}}
 
 
 def summary(result):
@@ -135,7 +145,8 @@ def summary(result):
         f"{one['encode_ms']['mean']:.2f} ms p95 {one['encode_ms']['p95']:.2f} ms",
         f"4 clients 640x480: one {share['one_fps']:.1f} frames/s; four "
         + ", ".join(f"{f:.1f}" for f in share["four_fps"])
-        + f" = {share['ratio']:.2f}x (one frame at a time: {share['ratio_one_at_a_time']:.2f}x)"]
+        + f" = {share['ratio']:.2f}x ("
+        + "; ".join(f"{k}: {v:.2f}x" for k, v in share["variant_ratios"].items()) + ")"]
     for row in result["bytes"]:
         lines.append(f"bytes/frame {row['scene']}: jpeg {row['jpeg']:.0f}, grid {row['grid']:.0f} "
                      f"({row['grid'] / row['jpeg']:.2f}x), assets {row['asset_bytes']}")
@@ -150,6 +161,7 @@ def main():
     parser.add_argument("--rate", type=float, default=60, help="camera messages per second")
     parser.add_argument("--bytes-frames", type=int, default=20, help="frames per bytes run")
     parser.add_argument("--threads", type=int, default=2, help="server render threads")
+    parser.add_argument("--rounds", type=int, default=5, help="rounds of the sharing runs")
     args = parser.parse_args()
     started = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
     result = {"date": started, "load_average": os.getloadavg()[0],

@@ -11,6 +11,17 @@ def _verdict(ok):
     return "met" if ok else "not met"
 
 
+def _rounds(share):
+    """How the sharing figures were taken, with each round's aggregate rate."""
+    by_round = share.get("aggregate_fps_by_round")
+    if not by_round:
+        return ""
+    shown = "; ".join(f"{key} " + ", ".join(f"{f:.0f}" for f in rates)
+                      for key, rates in by_round.items())
+    return (f"; medians of {share['rounds']} rounds taking turns, frames/s per round: "
+            f"{shown}")
+
+
 def stream_section(stream):
     """Markdown for one stream_bench.py report (nothing when there is none)."""
     if not stream:
@@ -29,8 +40,8 @@ def stream_section(stream):
         ["4 clients at 640x480: aggregate at least 0.9x one alone",
          f"one {share['one_fps']:.1f} frames/s; four "
          + " + ".join(f"{f:.1f}" for f in share["four_fps"]) + f" = {share['ratio']:.2f}x "
-         f"(rendering one frame at a time, `--frames-at-once 1`: "
-         f"{share['ratio_one_at_a_time']:.2f}x)",
+         "(" + "; ".join(f"{k}: {v:.2f}x" for k, v in share["variant_ratios"].items()) + ")"
+         + _rounds(share),
          _verdict(share["ratio"] >= 0.9)],
     ]
     rows = [[r["scene"], f"{r['jpeg']:,.0f}", f"{r['grid']:,.0f}", f"{r['grid'] / r['jpeg']:.2f}x",
