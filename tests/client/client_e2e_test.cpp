@@ -154,10 +154,21 @@ TEST(ClientEndToEnd, MCyclesTheServersGridSize) {
   int second = findLine(lines, "sent grid_width=20 grid_height=15 subsample=true", first);
   ASSERT_GE(first, 0) << client.log();
   ASSERT_GT(second, first) << client.log();
-  // The server renders with it: its statistics say so, when it reports the grid.
-  int stats = findLine(lines, "grid_width=", second + 1);
-  if (stats >= 0) {
-    EXPECT_NE(lines[size_t(stats)].find("grid_width=20"), std::string::npos);
+  // The server renders with it: the statistics of the frames from the one
+  // `synced` waited for on (the last shown) say so, when they report the
+  // grid. Earlier frames' may still arrive after the change was sent.
+  int shown = -1;
+  for (int i = findLine(lines, "frame number=", second); i >= 0;
+       i = findLine(lines, "frame number=", i + 1))
+    shown = i;
+  ASSERT_GE(shown, 0) << client.log();
+  const uint64_t lastShown = numberAfter(lines[size_t(shown)], "frame number=");
+  for (int i = findLine(lines, "stats frame=", second); i >= 0;
+       i = findLine(lines, "stats frame=", i + 1)) {
+    const std::string& line = lines[size_t(i)];
+    if (numberAfter(line, "stats frame=") >= lastShown && line.find("grid_width=") != line.npos) {
+      EXPECT_NE(line.find("grid_width=20"), std::string::npos) << line;
+    }
   }
   EXPECT_EQ(findLine(lines, "error "), -1) << client.log();
 }

@@ -123,4 +123,10 @@ int findLine(const std::vector<std::string>& lines, const std::string& text, int
   return -1;
 }
 
+uint64_t numberAfter(const std::string& line, const std::string& prefix) {
+  const size_t at = line.find(prefix);
+  if (at == std::string::npos) return 0;
+  return std::strtoull(line.c_str() + at + prefix.size(), nullptr, 10);
+}
+
 }  // namespace paprsek::test

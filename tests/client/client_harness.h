@@ -3,6 +3,7 @@
 // Mesa's software OpenGL), a paprsek-server on a chosen loopback port, and
 // the client's --events lines to wait on.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,5 +69,7 @@ void writeFile(const std::string& path, const std::string& text);
 double psnr(const Image8& a, const Image8& b);
 /// The index of the first line at or after `from` containing `text`; -1 if none.
 int findLine(const std::vector<std::string>& lines, const std::string& text, int from = 0);
+/// The unsigned number right after `prefix` in `line`; 0 when there is none.
+uint64_t numberAfter(const std::string& line, const std::string& prefix);
 
 }  // namespace paprsek::test
