@@ -70,9 +70,14 @@ class SessionRegistry {
   /// Sessions holding a slot: past their Hello and not closing.
   const std::atomic<int>& admitted() const { return admitted_; }
   /// Whether a new connection may even start its handshake: the ones not
-  /// admitted (handshaking, or refused and closing) are held to as many
-  /// again as the slots, so a flood of half-open connections stays bounded.
-  bool acceptsConnection() const { return open_.load() - admitted_.load() < maxClients_; }
+  /// admitted (handshaking, or refused or closing) are held to as many
+  /// again as the slots, and at least kMinUnadmitted, so a flood of
+  /// half-open connections stays bounded while a client that just closed
+  /// one (still lingering) can open the next.
+  bool acceptsConnection() const {
+    return open_.load() - admitted_.load() < std::max(maxClients_, kMinUnadmitted);
+  }
+  static constexpr int kMinUnadmitted = 8;
 
  private:
   struct Entry {
