@@ -108,8 +108,8 @@ def bytes_by_scene(args):
 
 def sharing(args):
     """Aggregate delivered pixel rate of four probes against one alone: with
-    the server's default number of frames rendered at once (one per render
-    thread), with two per thread, and with one at a time. The set-ups take
+    the server's default number of frames rendered at once (two per render
+    thread), with one per thread, and with one at a time. The set-ups take
     turns for --rounds rounds and each is the median of its rounds: the
     machine's speed drifts by more than the differences measured."""
     size = "640x480"
@@ -119,8 +119,7 @@ def sharing(args):
                              rate=args.rate)
 
     setups = {"one": (1, ()), "four": (4, ()),
-              "four, two frames per render thread": (4, ("--frames-at-once",
-                                                         str(2 * args.threads))),
+              "four, one frame per render thread": (4, ("--frames-at-once", str(args.threads))),
               "four, one frame at a time": (4, ("--frames-at-once", "1"))}
     rounds = {key: [] for key in setups}
     for _ in range(args.rounds):

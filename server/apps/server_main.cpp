@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   app.add_option("--frames-at-once", o.server.framesAtOnce,
-                 "Frames of different clients rendered concurrently (0: one per render thread)")
+                 "Frames of different clients rendered concurrently (0: two per render thread)")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
   app.add_option("--token", o.token, "Shared secret clients must prove they know")

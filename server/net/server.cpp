@@ -38,8 +38,12 @@ Server::Server(const ServerOptions& options, SceneCatalog catalog)
       stopTimer_(io_),
       pool_(makeThreadPool(options.threads)),
       encoder_(2),
+      // Two frames per thread: while one frame is in its serial steps or
+      // between tiles, another's tiles keep the core busy (4 clients on 2
+      // threads, bench/stream_bench.py: 0.87x to 0.93x one client's rate
+      // with one frame per thread, 1.02x with two).
       scheduler_(*pool_, encoder_,
-                 options.framesAtOnce > 0 ? options.framesAtOnce : pool_->threadCount()),
+                 options.framesAtOnce > 0 ? options.framesAtOnce : 2 * pool_->threadCount()),
       registry_(options.maxClients),
       authLimiter_(options.authFailures, options.authWindow),
       context_{catalog_,

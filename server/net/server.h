@@ -22,7 +22,7 @@ struct ServerOptions {
   std::string bind = "127.0.0.1";
   uint16_t port = 0;     // 0: any free port
   int threads = 0;       // render threads; 0: all cores
-  int framesAtOnce = 0;  // frames of different clients rendered concurrently; 0: one per thread
+  int framesAtOnce = 0;  // frames of different clients rendered concurrently; 0: two per thread
   std::optional<std::string> token;
   int maxClients = 16;
   int sendBuffer = 0;  // each client socket's kernel send buffer in bytes; 0: the system's
