@@ -6,6 +6,7 @@
 // lane, so a coherent packet pays for its walk about as much as one ray.
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "render/accel/bvh_traverse.h"
@@ -19,10 +20,19 @@ struct PacketInterval {
   float oLo[3], oHi[3];  // origins
   float iLo[3], iHi[3];  // reciprocal directions, each range of one sign
   float tMin;            // the smallest tMin of the lanes
-  /// All lanes start at one point (primary rays): the interval is tight.
-  /// Otherwise (shadow rays from a surface) it can be loose, and each
-  /// child entered is checked lane by lane as well.
-  bool commonOrigin;
+  // The packet's width at distance t is about originSpread + t * dirSpread
+  // (the largest spread of an axis).
+  float originSpread, dirSpread;
+  /// Whether a box entered at tNear is worth testing lane by lane as well:
+  /// when it is not much wider than the packet there, the interval takes
+  /// in lanes that miss it (at the deep levels of incoherent packets, and
+  /// near the origins of shadow rays from a surface). Wider boxes are
+  /// entered on the interval alone. Either way no lane loses a box.
+  bool checkLanes(float tNear, const Aabb& box) const {
+    const Vec3 e = box.extent();
+    return std::max({e.x, e.y, e.z}) < kLaneCheckRatio * (originSpread + tNear * dirSpread);
+  }
+  static constexpr float kLaneCheckRatio = 2;  // best of 0.5 to 4 on the mesh benchmark
 };
 
 namespace detail {
@@ -92,7 +102,11 @@ bool packetInterval(const SlabPacket<N>& p, const vfloat<N>& tMin, vmask<N> acti
     if (!oneSign || !(f.oLo[a] > -detail::kWideMiss && f.oHi[a] < detail::kWideMiss)) return false;
   }
   f.tMin = detail::laneMin(tMin, active);
-  f.commonOrigin = f.oLo[0] == f.oHi[0] && f.oLo[1] == f.oHi[1] && f.oLo[2] == f.oHi[2];
+  f.originSpread = f.dirSpread = 0;
+  for (int a = 0; a < 3; ++a) {
+    f.originSpread = std::max(f.originSpread, f.oHi[a] - f.oLo[a]);
+    f.dirSpread = std::max(f.dirSpread, std::fabs(1 / f.iLo[a] - 1 / f.iHi[a]));
+  }
   return true;
 }
 
@@ -144,11 +158,11 @@ PAPRSEK_SIMD_FLATTEN void wideTraversePacket(const WideBvh& bvh, const SlabPacke
     if (e.tNear > far) continue;
     const WideNode& n = nodes[e.node];
     const bool inner = n.count[e.slot] == 0;
-    if (inner && f.commonOrigin) {
+    const Aabb box = n.box(int(e.slot));
+    if (inner && !f.checkLanes(e.tNear, box)) {
       expand(n.child[e.slot]);
       continue;
     }
-    const Aabb box = n.box(int(e.slot));
     const vmask<N> reach = active && slabHit(box.lo, box.hi, p, tMin, tMax);
     if (stdx::none_of(reach)) continue;
     if (inner) {

@@ -1,6 +1,8 @@
 // FastScene's packet queries: unbounded primitives against the whole
 // packet, then one shared walk of each acceleration structure.
 
+#include <optional>
+
 #include "render/fast/packet_kernels.h"
 #include "render/fast/packet_walk.h"
 
@@ -21,6 +23,30 @@ vmask<N> acrossPlane(const RayPacket<N>& r, const fast::Primitive& plane, Vec3 l
   if (lightSide > 0) return side <= 0;
   if (lightSide < 0) return side >= 0;
   return side == side;  // the light is on the plane: every lane may cross
+}
+
+/// The largest extent of an axis over the active lanes' points.
+template <int N>
+float spreadOf(const vfloat<N>& x, const vfloat<N>& y, const vfloat<N>& z, vmask<N> active) {
+  float spread = 0;
+  for (const vfloat<N>* c : {&x, &y, &z})
+    spread = std::max(spread, detail::laneMax(*c, active) - detail::laneMin(*c, active));
+  return spread;
+}
+
+/// Shadow rays towards one point light end about at one point. Walked from
+/// there, the packet is narrower (PacketInterval::checkLanes) and the walk
+/// tests whole nodes more often than lanes; whether a segment is blocked
+/// does not depend on its way. False when the ends are no closer together
+/// than the origins, or a lane is unbounded.
+template <int N>
+bool fromCloserEnds(const RayPacket<N>& r, vmask<N> active, RayPacket<N>& out) {
+  if (!stdx::all_of(!active || r.tMax < std::numeric_limits<float>::infinity())) return false;
+  out.ox = r.ox + r.dx * r.tMax, out.oy = r.oy + r.dy * r.tMax, out.oz = r.oz + r.dz * r.tMax;
+  if (spreadOf(out.ox, out.oy, out.oz, active) >= spreadOf(r.ox, r.oy, r.oz, active)) return false;
+  out.dx = -r.dx, out.dy = -r.dy, out.dz = -r.dz;
+  out.tMin = 0.0f, out.tMax = r.tMax - r.tMin;
+  return true;
 }
 
 }  // namespace
@@ -97,6 +123,8 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
       if (done(active)) return blocked;
     }
   }
+  RayPacket<N> reversed;
+  std::optional<bool> fromEnds;  // worked out for the first part with a walk
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
     const vmask<N> open = active && !blocked;
@@ -105,13 +133,16 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
       blocked = blocked || occludedLanes(r, open, pi, c);
       continue;
     }
-    forEachLeaf(part, r, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
+    if (!fromEnds && !part.testWhole) fromEnds = fromCloserEnds(r, open, reversed);
+    RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
+    forEachLeaf(part, walked, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) {
         const int32_t id = fast::primitiveId(pi, false, index);
+        const vmask<N> lanes = reach && !blocked;
         if (part.packed[index].kind != fast::PackedPrimitive::Other)
-          record(fast::testPacked(part.packed[index], pre, id, r, reach && !blocked, c), id);
+          record(fast::testPacked(part.packed[index], pre, id, walked, lanes, c), id);
         else
-          test(part.bounded[index], id, reach);
+          record(fast::testPacket(part.bounded[index], pre, id, walked, lanes, c), id);
         if (done(reach)) break;
       }
       return blocked;

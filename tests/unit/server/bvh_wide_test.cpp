@@ -188,7 +188,7 @@ TEST(WidePacketWalk, DirectionsOfMixedSignHaveNoInterval) {
   vmask<kLanes> one(false);
   one[3] = true;
   EXPECT_TRUE(packetInterval(slabs(r), r.tMin, one, f));
-  EXPECT_TRUE(f.commonOrigin);
+  EXPECT_EQ(f.originSpread, 0.0f);
 }
 
 TEST(WidePacketWalk, AnyHitLanesRetire) {

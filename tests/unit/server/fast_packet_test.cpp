@@ -70,6 +70,58 @@ void checkScene(const char* name) {
   EXPECT_LE(mismatches, lanes / 1000) << name;
 }
 
+/// Shadow rays from the surfaces that pixel blocks see to the scene's first
+/// light, as the shader casts them: the packet walks them from the light's
+/// end (their ends lie closer together than their origins), and must find
+/// them blocked as the single rays are, but for rounding at the very ends.
+template <int N>
+void checkShadowsToALight(const char* name) {
+  Scene scene = loadScene(kScenes / (std::string(name) + ".json"));
+  World world(scene, 0.7);
+  FastScene fast(world, {});
+  const Vec3 light = world.lights().at(0).position;
+  const CameraSpec& cs = scene.camera;
+  auto camera = Camera::lookAt(cs.eye, cs.target, cs.up, cs.fovY);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> unit(0, 1);
+  TraceCounters c;
+  int lanes = 0, blockedLanes = 0, mismatches = 0;
+  for (int block = 0; block < 400; ++block) {
+    RayPacket<N> primary, shadow;
+    float bx = unit(rng) * 300, by = unit(rng) * 220;
+    for (int lane = 0; lane < N; ++lane)
+      primary.set(lane, camera->ray(bx + float(lane % 4), by + float(lane / 4), 320, 240));
+    fast.intersect(primary, vmask<N>(true), c);
+    const vmask<N> hit = primary.prim != kNoPrimitive;
+    for (int lane = 0; lane < N; ++lane) {
+      const Ray r = primary.ray(lane);
+      const Vec3 from = r.origin + r.dir * (hit[lane] ? primary.tMax[lane] * 0.999f : 1.0f);
+      const float distance = length(light - from);
+      shadow.set(lane, {from, (light - from) / distance});
+      shadow.tMax[lane] = distance * 0.999f;
+    }
+    const vmask<N> blocked = fast.occluded(shadow, hit, c);
+    for (int lane = 0; lane < N; ++lane) {
+      if (!hit[lane]) {
+        EXPECT_FALSE(blocked[lane]);
+        continue;
+      }
+      ++lanes;
+      const bool alone = fast.occluded(shadow.ray(lane), 0, shadow.tMax[lane], c);
+      blockedLanes += alone;
+      mismatches += alone != bool(blocked[lane]);
+    }
+  }
+  EXPECT_GT(blockedLanes, 0) << name;
+  EXPECT_LT(blockedLanes, lanes) << name;
+  EXPECT_LE(mismatches, lanes / 1000) << name << ": of " << lanes << " lanes";
+}
+
+TYPED_TEST(PacketQueries, ShadowRaysToALightAgreeWithSingleRays) {
+  for (const char* name : {"spheres", "mirrors", "csg", "mesh"})
+    checkShadowsToALight<TypeParam::value>(name);
+}
+
 TYPED_TEST(PacketQueries, AgreeWithSingleRays) {
   for (const char* name : {"spheres", "mirrors", "textured", "csg", "glass", "mesh"})
     checkScene<TypeParam::value>(name);
