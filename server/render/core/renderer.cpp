@@ -19,10 +19,11 @@ double millisecondsSince(Clock::time_point start) {
 
 }  // namespace
 
-Renderer::Renderer(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {}
+Renderer::Renderer(std::shared_ptr<const Scene> scene)
+    : scene_(std::move(scene)), animated_(scene_->animated()) {}
 
 void Renderer::prepare(double time, const RenderSettings& settings) {
-  if (!world_ || (scene_->animated() && world_->time() != time)) {
+  if (!world_ || (animated_ && world_->time() != time)) {
     world_.emplace(*scene_, time);
     ++worldBuilds_;
   }

@@ -50,6 +50,7 @@ class Renderer {
                         ThreadPool& pool, const CancelToken* cancel, FrameStats& stats);
 
   std::shared_ptr<const Scene> scene_;
+  bool animated_;  // scene_->animated(), which visits every object, once
   std::optional<World> world_;
   uint64_t worldBuilds_ = 0;  // Worlds made so far: names the current one
   std::optional<FastScene> fast_;
