@@ -40,11 +40,9 @@ void Renderer::prepare(double time, const RenderSettings& settings) {
 }
 
 void Renderer::preparePrimary(const FrameRequest& traced) {
-  RenderSettings s = traced.settings;
+  const RenderSettings& s = traced.settings;
   const Camera& c = traced.camera;
   if (s.tracer != TracerKind::Fast) return;
-  // The adaptive grid's samples come from no one tile: no tile lists.
-  s.screenBounds = s.screenBounds && !s.subsample.enabled;
   const PrimaryKey key{.fastBuild = fastBuilds_,
                        .eye = c.eye(),
                        .forward = c.forward(),

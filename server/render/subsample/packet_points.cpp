@@ -7,8 +7,21 @@
 namespace paprsek {
 PointTracer::PointTracer(const FastScene& scene, const World& world, const FrameRequest& request,
                          TraceCounters& counters, const PrimaryFrame* primary)
-    : request_(request), shader_(scene, world, request.settings, counters) {
+    : request_(request), primary_(primary), shader_(scene, world, request.settings, counters) {
   shader_.primary(primary);
+}
+
+void PointTracer::aim(const vfloat<kPointLanes>& x, const vfloat<kPointLanes>& y) {
+  PacketFootprint f{-1, stdx::hmin(x), stdx::hmin(y), stdx::hmax(x), stdx::hmax(y)};
+  const RenderSettings& s = request_.settings;
+  // A tile's list holds every object a ray through one of its points can
+  // meet: the tile of the smallest coordinates must hold the largest too.
+  if (primary_ && primary_->screenBounds && f.x0 >= 0 && f.y0 >= 0 && f.x1 < float(s.width) &&
+      f.y1 < float(s.height)) {
+    const size_t first = primary_->tiles.tileAt(int(f.x0), int(f.y0));
+    if (first == primary_->tiles.tileAt(int(f.x1), int(f.y1))) f.tile = int64_t(first);
+  }
+  shader_.footprint(f);
 }
 
 void PointTracer::trace(const float* x, const float* y, int count, Color* out,
@@ -23,6 +36,7 @@ void PointTracer::trace(const float* x, const float* y, int count, Color* out,
     active[lane] = lane < count;
   }
   const RayPacket<kPointLanes> rays = primaryRays(request_.camera, px, py, s.width, s.height);
+  aim(px, py);
   shader_.pin(nullptr);
   shader_.record(record);
   const ColorPacket<kPointLanes> c = shader_.trace(rays, active, 0, RayKind::Primary);
@@ -50,6 +64,7 @@ size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, 
           pin.lanes[lane] = true;
         }
       const RayPacket<N> rays = primaryRays(request_.camera, px, py, s.width, s.height);
+      aim(px, py);
       shader_.pin(&pin);
       const ColorPacket<N> c = shader_.trace(rays, pin.lanes, 0, RayKind::Primary);
       shader_.pin(nullptr);

@@ -38,7 +38,12 @@ class PointTracer {
                      const uint32_t* known = nullptr);
 
  private:
+  /// Tells the shader where the packet's points lie, so that points within
+  /// one screen tile test only its list (thesis 3.1.4).
+  void aim(const vfloat<kPointLanes>& x, const vfloat<kPointLanes>& y);
+
   const FrameRequest& request_;
+  const PrimaryFrame* primary_;
   PacketShader<kPointLanes> shader_;
 };
 
