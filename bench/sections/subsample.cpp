@@ -21,11 +21,17 @@ constexpr const char* kSection = "subsample";
 const char* const kThesisScenes[] = {"spheres", "mirrors", "textured"};
 const std::pair<int, int> kGrids[] = {{20, 15}, {40, 30}, {80, 60}, {160, 120}, {320, 240}};
 
+// Splits allowed when a variant asks for cells down to one pixel: more than
+// any grid of the section has levels above the pixel.
+constexpr int kToThePixel = SubsampleSettings::kMaxGridDepth;
+
 std::function<void(RenderSettings&)> gridTweak(int w, int h, UniformFill fill, float contrast,
-                                               int scale = 1) {
+                                               int scale = 1,
+                                               int depth = SubsampleSettings{}.depth) {
   return [=](RenderSettings& s) {
     s.subsample.enabled = true;
     s.subsample.gridWidth = w, s.subsample.gridHeight = h;
+    s.subsample.depth = depth;
     s.subsample.fill = fill;
     s.subsample.contrast = contrast;
     s.scale = scale;
@@ -41,6 +47,11 @@ std::vector<Variant> subsampleVariants() {
     v.push_back({g + " interpolate ids-only", gridTweak(w, h, UniformFill::Interpolate, 0)});
     v.push_back({g + " exact", gridTweak(w, h, UniformFill::Exact, contrast)});
   }
+  // The default depth beside cells split down to the pixel (the exact-fill target's).
+  for (UniformFill fill : {UniformFill::Interpolate, UniformFill::Exact})
+    v.push_back({std::string("80x60 ") + (fill == UniformFill::Exact ? "exact" : "interpolate") +
+                     " to the pixel",
+                 gridTweak(80, 60, fill, contrast, 1, kToThePixel)});
   for (int scale : {2, 4}) {
     const std::string k = "pixel " + std::to_string(scale) + "x" + std::to_string(scale);
     v.push_back({k, [scale](RenderSettings& s) { s.scale = scale; }});

@@ -87,7 +87,7 @@ struct SessionSettings {
   bool subsample = false;
   int gridWidth = 80;
   int gridHeight = 60;
-  int gridDepth = 8;
+  int gridDepth = 1;  // as paprsek::SubsampleSettings::depth
   UniformFill fill = UniformFill::Interpolate;
   EdgeFill edge = EdgeFill::Trace;
   bool edgeCornerObjectsOnly = false;

@@ -38,11 +38,14 @@ TEST(SettingsModel, MCyclesTheThesisGridSizesFromTheSessionDefault) {
 
 TEST(SettingsModel, DepthStepsStayInTheProtocolsRange) {
   SettingsModel m;
-  EXPECT_EQ(entries(m.stepDepth(+1))[0].value, proto::Value(int64_t(9)));
+  const int64_t start = proto::SessionSettings{}.gridDepth;
+  EXPECT_EQ(entries(m.stepDepth(+1))[0].value, proto::Value(start + 1));
   const proto::SettingInfo* depth = proto::findSetting("grid_depth");
   ASSERT_NE(depth, nullptr);
   for (int i = 0; i < 40; ++i) m.apply(entries(m.stepDepth(-1)));
   EXPECT_EQ(m.intValue("grid_depth"), int64_t(depth->min));
+  for (int i = 0; i < 40; ++i) m.apply(entries(m.stepDepth(+1)));
+  EXPECT_EQ(m.intValue("grid_depth"), int64_t(depth->max));
 }
 
 TEST(SettingsModel, TogglesFlipTheKnownValue) {

@@ -22,7 +22,11 @@ struct SubsampleSettings {
   bool enabled = false;
   int gridWidth = 80;  // base grid cells across the image
   int gridHeight = 60;
-  int depth = 8;  // splits allowed below a base cell (cells stop at one pixel anyway)
+  // Splits allowed below a base cell (cells stop at one pixel anyway). One
+  // by default: on every thesis scene at 80x60, tracing a mixed half cell's
+  // pixels in packets gave as good a picture as splitting it to the pixel,
+  // and mostly in less time (docs/BENCHMARKS.md, "Adaptive subsampling").
+  int depth = 1;
   UniformFill fill = UniformFill::Interpolate;
   EdgeFill edge = EdgeFill::Trace;
   bool edgeCornerObjectsOnly = false;  // edge tracing against the corners' objects only
