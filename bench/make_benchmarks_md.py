@@ -28,6 +28,7 @@ matplotlib.use("Agg")  # no display: files only
 import matplotlib.pyplot as plt  # noqa: E402
 
 from stream_section import stream_section  # noqa: E402
+from subsample_section import subsample_section  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MESH_MODES = ["reference", "ours x1", "ours x8", "ours x16", "embree x1", "embree x16"]
@@ -405,6 +406,7 @@ def page(report, plots, remark, stream=None):
                        "original lights' total intensity shared out).", lights_plot),
         accel_section(report, plots),
         objects_section(report, plots),
+        subsample_section(records(report, "subsample"), plots, table, notes(report, "subsample")),
         stream_section(stream and dict(stream, command=shown_command(stream["command"]))),
     ]
     return "".join(parts)
