@@ -107,6 +107,7 @@ void buildBvh(Part& part, std::span<const Aabb> boxes) {
   part.bvh.renumberInLeafOrder();
   part.wide = WideBvh::collapse(part.bvh);
   packPrimitives(part);
+  part.allSpheres = part.spheres.size() == part.packed.size();
   part.testWhole = part.packed.size() <= fast::kTestWholeLimit &&
                    std::all_of(part.packed.begin(), part.packed.end(), [](const auto& p) {
                      return p.kind != fast::PackedPrimitive::Other;

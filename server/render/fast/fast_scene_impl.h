@@ -58,6 +58,7 @@ struct Part {
   // once per frame for moving objects, once per scene for static ones.
   bool precomputed = true;
   std::vector<uint32_t> spheres;  // BVH: the packed slots of the spheres
+  bool allSpheres = false;        // BVH: every primitive a sphere (its slot its index)
   Bvh bvh;
   WideBvh wide;  // the BVH collapsed for coherent packets
   KdTree kd;

@@ -29,8 +29,14 @@ struct PrimaryTests {
   vmask<N> bounded(const Part& part, int pi, uint32_t index, RayPacket<N>& r,
                    vmask<N> lanes) const {
     const int32_t id = fast::primitiveId(pi, false, index);
-    const PackedPrimitive& p = part.packed[index];
     const bool pre = part.precomputed;
+    if (f.eyeRelative && pre && part.allSpheres) {  // all it reads is the eye's sphere
+      vfloat<N> t(0.0f);
+      const vmask<N> hit = lanes && fast::eyeSphereHits(r, f.spheres[pi][index], t);
+      c.intersectionTests += uint64_t(stdx::popcount(lanes));
+      return fast::commit(r, hit, id, t, vfloat<N>(0.0f), vfloat<N>(0.0f));
+    }
+    const PackedPrimitive& p = part.packed[index];
     if (p.kind == PackedPrimitive::Other)
       return fast::testPacket(part.bounded[index], pre, id, r, lanes, c);
     if (!f.eyeRelative) return fast::testPacked(p, pre, id, r, lanes, c);
@@ -90,10 +96,15 @@ void FastScene::intersectPrimary(RayPacket<N>& r, vmask<N> active, const Primary
       intersectLanes(r, active, pi, c);
       continue;
     }
-    fast::forEachLeaf(part, r, active, [&](std::span<const uint32_t> prims, vmask<N> reach) {
+    auto leaf = [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) test.bounded(part, pi, index, r, reach);
       return vmask<N>(false);
-    });
+    };
+    if (f.eyeRelative && part.precomputed && part.allSpheres)
+      fast::forEachLeaf(part, r, active, leaf,
+                        fast::PrefetchSlots<fast::EyeSphere>{f.spheres[pi].data()});
+    else
+      fast::forEachLeaf(part, r, active, leaf);
   }
 }
 

@@ -3,6 +3,7 @@
 // part that a packet's active lanes reach.
 
 #include <array>
+#include <utility>
 
 #include "render/accel/bvh_traverse.h"
 #include "render/accel/wide_traverse.h"
@@ -26,27 +27,42 @@ constexpr std::array<uint32_t, kTestWholeLimit> kFirstIndices = [] {
   return a;
 }();
 
+/// Prefetches the caller's leaf data of slots [first, first + count), an
+/// array in leaf order.
+template <class T>
+struct PrefetchSlots {
+  const T* data;
+  void operator()(uint32_t first, uint32_t count) const {
+    const char* p = reinterpret_cast<const char*>(data + first);
+    for (size_t line = 0; line < count * sizeof(T); line += 64) __builtin_prefetch(p + line);
+  }
+};
+
 /// Runs `leaf(slots, reach)` over the leaves the active lanes reach: all
 /// primitives at once in a part tested whole, else the wide BVH when the
 /// lanes' directions agree in sign (primary and shadow packets), else the
 /// binary one. The KD-tree has no packet walk: its lanes go one by one.
-template <int N, class LeafFn>
-void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
+/// `prefetch(first, count)` is called for each leaf the walk pushes.
+template <int N, class LeafFn, class PrefetchFn>
+void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf,
+                 PrefetchFn&& prefetch) {
   if (part.testWhole) {
     if (!part.bounded.empty()) leaf(std::span(kFirstIndices.data(), part.bounded.size()), active);
     return;
   }
   const SlabPacket<N> p = slabPacket(r, active);
   PacketInterval interval;
-  auto prefetch = [&](uint32_t first, uint32_t count) {
-    const char* data = reinterpret_cast<const char*>(&part.packed[first]);
-    for (size_t line = 0; line < count * sizeof(PackedPrimitive); line += 64)
-      __builtin_prefetch(data + line);
-  };
   if (!part.wide.empty() && packetInterval(p, r.tMin, active, interval))
     wideTraversePacket(part.wide, p, interval, r.tMin, r.tMax, active, leaf, prefetch);
   else
     bvhTraversePacket(part.bvh, p, r.tMin, r.tMax, active, leaf);
+}
+
+/// forEachLeaf prefetching the packed primitives of the leaves it pushes.
+template <int N, class LeafFn>
+void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
+  forEachLeaf(part, r, active, std::forward<LeafFn>(leaf),
+              PrefetchSlots<PackedPrimitive>{part.packed.data()});
 }
 
 }  // namespace paprsek::fast
