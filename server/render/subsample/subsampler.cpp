@@ -15,7 +15,6 @@
 #include "render/subsample/sample_policies.h"
 
 namespace paprsek {
-double gPhase[16];
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -316,7 +315,6 @@ struct Subsampler::Frame {
   }
 
   void fill(Image8& image) {
-    auto T0 = Clock::now();
     const std::vector<grid::Cell>& cells = self.grid_->cells;
     const size_t tasks = taskCount(cells.size(), kCellsPerTask);
     self.chunkCounters_.assign(tasks, TraceCounters{});
@@ -340,9 +338,7 @@ struct Subsampler::Frame {
     });
     for (const TraceCounters& c : self.chunkCounters_) total += c;
     for (size_t s : self.chunkStrays_) totalStrays += s;
-    gPhase[9] -= millisecondsSince(T0);
     if (packetEdges()) traceEdgePixels(image);
-    gPhase[9] += millisecondsSince(T0);
   }
 
   TraceCounters total;
@@ -495,13 +491,9 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
                         Image8& image, grid::GridFrame& grid, ThreadPool& pool,
                         const CancelToken* cancel, SubsampleStats& stats, TraceCounters& counters) {
   auto sampleStart = Clock::now();
-  auto T = Clock::now();
-  auto lap = [&](int k) { gPhase[k] += millisecondsSince(T); T = Clock::now(); };
   start(request, grid);
   Frame<Queries> frame(*this, queries, world, request, pool);
-  lap(0);
   frame.tracePending();
-  lap(1);
   while (!active_.empty() && !(cancel && cancel->cancelled())) {
     // This pass splits cells of one level: their new points are that
     // level's, spaced half a cell apart.
@@ -510,21 +502,17 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
     // Decide every cell of the level on the pool, then make the splits in
     // order (the grid's canonical sample order) with their shared points.
     outcomes_.resize(active_.size());
-    lap(2);
     pool.parallelFor(taskCount(active_.size(), kClassifyPerTask), [&](size_t t) {
       const size_t end = std::min(active_.size(), (t + 1) * kClassifyPerTask);
       for (size_t i = t * kClassifyPerTask; i < end; ++i)
         outcomes_[i] = classify(nodes_[active_[i]]);
     });
-    lap(3);
     const size_t splits = size_t(std::count(outcomes_.begin(), outcomes_.end(), Outcome::Split));
     shared_.reset(4 * splits, std::max(0, grid.depth - level - 1));  // up to 4 shared points each
     for (size_t i = 0; i < active_.size(); ++i) apply(active_[i], outcomes_[i]);
     stats.splitMs += millisecondsSince(splitStart);
     stats.deepestLevel = nodes_[active_.back()].level;
-    lap(4);
     frame.tracePending();
-    lap(1);
     active_.swap(nextActive_);
     nextActive_.clear();
   }
@@ -535,12 +523,10 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
   grid.samples.assign(samples_.begin(), samples_.begin() + ptrdiff_t(sampleCount_));
   stats.samples = grid.samples.size();
   stats.sampleMs = millisecondsSince(sampleStart);
-  lap(5);
 
   auto fillStart = Clock::now();
   if (!(cancel && cancel->cancelled())) {
     frame.fill(image);
-    lap(6);
   } else {  // the frame is abandoned: its grid stays whole, its pixels partial
     boxes_.resize(grid.cells.size());
     for (size_t i = 0; i < grid.cells.size(); ++i) boxes_[i] = grid::cellBox(grid, grid.cells[i]);
@@ -557,9 +543,7 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
     ++(leafEdge_[i] ? stats.edgeCells : stats.exactCells);
   }
   stats.edgeCells += stats.cellsByFill[size_t(grid::CellFill::Corner)];
-  lap(7);
   copyTracedPixels(image, grid);
-  lap(8);
   stats.strayedPixels = frame.totalStrays;
   stats.fillMs = millisecondsSince(fillStart);
   counters += frame.total;
