@@ -1,7 +1,9 @@
 #include "render/subsample/subsampler.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
+#include <cstring>
 #include <optional>
 #include <type_traits>
 
@@ -60,12 +62,12 @@ void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const gri
   const grid::Rgb& d = g.samples[cell.corners[grid::kBottomRight]].color;
   const float w = box.x1 - box.x0, h = box.y1 - box.y0;
   const V lane([](int i) { return float(i); });
-  auto bytes = [](V v, int32_t* out) {
+  auto byte = [](V v) {
     where(v < 0.0f, v) = 0.0f;
     where(v > 1.0f, v) = 1.0f;
     I q = stdx::static_simd_cast<I>(v * 255.0f + 0.5f);
     where(toIntMask<L>(!(v >= 0.0f)), q) = 0;  // NaN
-    q.copy_to(out, stdx::element_aligned);
+    return q;
   };
   for (int y = box.rows.begin; y < box.rows.end; ++y) {
     const float fy = (float(y) + 0.5f - box.y0) / h, gy = 1 - fy;
@@ -73,14 +75,19 @@ void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const gri
     for (int x0 = box.columns.begin; x0 < box.columns.end; x0 += L) {
       const V fx = (lane + float(x0) + 0.5f - box.x0) / w, gx = 1.0f - fx;
       const V tl = gx * gy, tr = fx * gy, bl = gx * fy, br = fx * fy;
-      int32_t r[L], gg[L], bb[L];
-      bytes(a.r * tl + b.r * tr + c.r * bl + d.r * br, r);
-      bytes(a.g * tl + b.g * tr + c.g * bl + d.g * br, gg);
-      bytes(a.b * tl + b.b * tr + c.b * bl + d.b * br, bb);
+      // Each pixel's bytes as one word, r in its low byte: a pixel is
+      // stored with four bytes whose last the next pixel overwrites, and
+      // the segment's last with three, so no byte beyond it is touched.
+      const I rgb = byte(a.r * tl + b.r * tr + c.r * bl + d.r * br) |
+                    byte(a.g * tl + b.g * tr + c.g * bl + d.g * br) << 8 |
+                    byte(a.b * tl + b.b * tr + c.b * bl + d.b * br) << 16;
+      static_assert(std::endian::native == std::endian::little, "r is the word's first byte");
+      alignas(64) uint32_t words[L];
+      rgb.copy_to(reinterpret_cast<int32_t*>(words), stdx::element_aligned);
       const int n = std::min(L, box.columns.end - x0);
       uint8_t* p = row + size_t(x0) * 3;
-      for (int i = 0; i < n; ++i, p += 3)
-        p[0] = uint8_t(r[i]), p[1] = uint8_t(gg[i]), p[2] = uint8_t(bb[i]);
+      for (int i = 0; i + 1 < n; ++i, p += 3) std::memcpy(p, &words[i], 4);
+      std::memcpy(p, &words[n - 1], 3);
     }
   }
 }
