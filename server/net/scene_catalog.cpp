@@ -35,7 +35,9 @@ std::vector<fs::path> sceneFiles(const fs::path& dir) {
 CatalogScene loadOne(const fs::path& path) {
   auto scene = std::make_shared<const Scene>(loadScene(path));
   std::string name = scene->name.empty() ? path.stem().string() : scene->name;
-  return {name.substr(0, proto::kMaxNameLength), path, std::move(scene)};
+  CatalogScene loaded{name.substr(0, proto::kMaxNameLength), path, std::move(scene)};
+  loaded.animated = loaded.scene->animated();
+  return loaded;
 }
 
 /// `initial` as a path: an existing file, else `dir`/NAME.json.

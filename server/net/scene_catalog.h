@@ -17,6 +17,7 @@ struct CatalogScene {
   std::filesystem::path path;
   std::shared_ptr<const Scene> scene;
   std::shared_ptr<SceneAssets> assets = std::make_shared<SceneAssets>();  // grid mode textures
+  bool animated = false;  // scene->animated(), which visits every object, asked once
 };
 
 class SceneCatalog {

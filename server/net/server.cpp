@@ -16,7 +16,7 @@ std::vector<uint8_t> welcomeMessage(const SceneCatalog& catalog, const std::stri
   w.serverName = name;
   for (size_t i = 0; i < catalog.size(); ++i) {
     const CatalogScene& s = catalog.at(i);
-    w.scenes.push_back({s.name, toWireCamera(s.scene->camera), s.scene->animated()});
+    w.scenes.push_back({s.name, toWireCamera(s.scene->camera), s.animated});
   }
   return proto::encode(w);
 }

@@ -78,9 +78,7 @@ void StreamState::close() {
   cancel_.cancel();
 }
 
-bool StreamState::animating() const {
-  return !clock_.paused() && catalog_.at(scene_).scene->animated();
-}
+bool StreamState::animating() const { return !clock_.paused() && catalog_.at(scene_).animated; }
 
 std::optional<FrameKind> StreamState::dueKind(Clock::time_point now,
                                               Clock::time_point& wakeAt) const {
