@@ -39,7 +39,7 @@ void Renderer::prepare(double time, const RenderSettings& settings) {
   ++fastBuilds_;
 }
 
-void Renderer::preparePrimary(const FrameRequest& traced) {
+void Renderer::preparePrimary(const FrameRequest& traced, ThreadPool& pool) {
   const RenderSettings& s = traced.settings;
   const Camera& c = traced.camera;
   if (s.tracer != TracerKind::Fast) return;
@@ -53,7 +53,7 @@ void Renderer::preparePrimary(const FrameRequest& traced) {
                        .eyeAtOrigin = s.eyeAtOrigin,
                        .screenBounds = s.screenBounds};
   if (primaryKey_ == key) return;
-  fast_->preparePrimary(c, s, primary_);
+  fast_->preparePrimary(c, s, primary_, &pool);
   primaryKey_ = key;
 }
 
@@ -70,7 +70,7 @@ FrameStats Renderer::render(const FrameRequest& request, FrameBuffers& out, Thre
   traced.settings.height = (s.height + s.scale - 1) / s.scale;
   Image8& target = s.scale == 1 ? out.image : out.traced;
   target.resize(traced.settings.width, traced.settings.height);
-  preparePrimary(traced);
+  preparePrimary(traced, pool);
   stats.precomputeMs = millisecondsSince(start);
 
   auto traceStart = Clock::now();

@@ -43,7 +43,7 @@ class Renderer {
   /// constant during a frame is prepared once, and again only when it changes).
   void prepare(double time, const RenderSettings& settings);
   /// Brings the primary-ray terms up to the traced frame, when they change.
-  void preparePrimary(const FrameRequest& traced);
+  void preparePrimary(const FrameRequest& traced, ThreadPool& pool);
   void renderTiles(const FrameRequest& request, Image8& image, ThreadPool& pool,
                    const CancelToken* cancel, std::atomic<size_t>* tilesDone, FrameStats& stats);
   void renderSubsampled(const FrameRequest& request, Image8& image, grid::GridFrame& grid,

@@ -27,6 +27,7 @@ struct FastOptions {
   bool operator==(const FastOptions&) const = default;
 };
 
+class ThreadPool;
 struct PrimaryFrame;
 struct PacketFootprint;
 
@@ -83,9 +84,10 @@ class FastScene {
   bool intersectAlone(RayPacket<N>& packet, vmask<N> active, int32_t prim, TraceCounters& c) const;
   /// Prepares `frame` for primary rays of `camera` on a settings.width x
   /// settings.height image: the eye-relative terms (settings.eyeAtOrigin)
-  /// and the screen-space tile lists (settings.screenBounds).
-  void preparePrimary(const Camera& camera, const RenderSettings& settings,
-                      PrimaryFrame& frame) const;
+  /// and the screen-space tile lists (settings.screenBounds). With `pool`,
+  /// the terms of many spheres are worked out on its threads.
+  void preparePrimary(const Camera& camera, const RenderSettings& settings, PrimaryFrame& frame,
+                      ThreadPool* pool = nullptr) const;
   /// intersect() for primary rays from the eye `frame` was prepared for,
   /// through `footprint`; other rays go through intersect().
   template <int N>

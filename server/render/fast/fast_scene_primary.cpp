@@ -1,6 +1,9 @@
 // FastScene's per-frame preparation of primary rays (PrimaryFrame): the
 // objects relative to the eye and the screen-space tile lists.
 
+#include <algorithm>
+
+#include "render/core/thread_pool.h"
 #include "render/core/tile.h"
 #include "render/fast/fast_scene_impl.h"
 #include "render/fast/primary_frame.h"
@@ -17,14 +20,28 @@ using fast::Part;
 // while at a few thousand the lists still win by a tenth or more.
 constexpr size_t kListedLimit = 4096;
 
-/// The eye-relative terms of a part's spheres and planes.
+// Spheres per task when their eye-relative terms are shared out over a
+// pool: below a few tasks' worth the threads cost more than they save.
+constexpr size_t kSpheresPerTask = 1 << 15;
+
+/// The eye-relative terms of a part's spheres and planes (the spheres' on
+/// `pool`, when given and they are many: a million take about 3 ms).
 void prepareEye(const Part& part, Vec3 eye, std::vector<fast::EyeSphere>& spheres,
-                std::vector<float>& sides) {
+                std::vector<float>& sides, ThreadPool* pool) {
   spheres.resize(part.spheres.size());
-  for (size_t k = 0; k < part.spheres.size(); ++k) {
-    const fast::PackedPrimitive& p = part.packed[part.spheres[k]];
-    spheres[k] = fast::eyeSphere(p.a, p.e1.x, eye);
-  }
+  auto range = [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      const fast::PackedPrimitive& p = part.packed[part.spheres[k]];
+      spheres[k] = fast::eyeSphere(p.a, p.e1.x, eye);
+    }
+  };
+  const size_t tasks = (spheres.size() + kSpheresPerTask - 1) / kSpheresPerTask;
+  if (pool && tasks > 2)
+    pool->parallelFor(tasks, [&](size_t t) {
+      range(t * kSpheresPerTask, std::min(spheres.size(), (t + 1) * kSpheresPerTask));
+    });
+  else
+    range(0, spheres.size());
   sides.resize(part.unbounded.size());
   for (size_t i = 0; i < part.unbounded.size(); ++i) {
     const fast::Primitive& p = part.unbounded[i];
@@ -55,15 +72,16 @@ void addToTiles(const Part& part, int pi, bool listed, PrimaryFrame& f) {
 
 }  // namespace
 
-void FastScene::preparePrimary(const Camera& camera, const RenderSettings& s,
-                               PrimaryFrame& f) const {
+void FastScene::preparePrimary(const Camera& camera, const RenderSettings& s, PrimaryFrame& f,
+                               ThreadPool* pool) const {
   f.eye = camera.eye();
   f.eyeRelative = s.eyeAtOrigin;
   f.screenBounds = s.screenBounds;
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
     f.spheres[pi].clear(), f.planeSides[pi].clear();
-    if (f.eyeRelative && part.precomputed) prepareEye(part, f.eye, f.spheres[pi], f.planeSides[pi]);
+    if (f.eyeRelative && part.precomputed)
+      prepareEye(part, f.eye, f.spheres[pi], f.planeSides[pi], pool);
     f.listed[pi] =
         f.screenBounds && part.accel == AccelKind::Bvh && part.bounded.size() <= kListedLimit;
   }

@@ -5,10 +5,12 @@
 
 #include <random>
 
+#include "render/core/thread_pool.h"
 #include "render/core/tile.h"
 #include "render/fast/fast_scene.h"
 #include "render/fast/primary_frame.h"
 #include "render/fast/primary_rays.h"
+#include "render/geometry/primitives.h"
 #include "render/scene/scene_loader.h"
 
 namespace paprsek {
@@ -78,6 +80,34 @@ TEST_P(PrimaryPackets, MatchSingleRaysWithEverySwitch) {
 INSTANTIATE_TEST_SUITE_P(Shipped, PrimaryPackets,
                          testing::Values("spheres", "mirrors", "textured", "csg", "glass", "mesh"),
                          [](const auto& param) { return std::string(param.param); });
+
+TEST(PrimaryPackets, ManySpheresGetTheSameEyeTermsOnAPool) {
+  Scene scene;
+  scene.materials.resize(1);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> coordinate(-20, 20);
+  for (int i = 0; i < 200000; ++i) {  // enough for the terms to be shared out
+    SceneObject o;
+    o.shape =
+        std::make_shared<Sphere>(Vec3{coordinate(rng), coordinate(rng), coordinate(rng)}, 0.05f, 0);
+    scene.objects.push_back(std::move(o));
+  }
+  World world(scene, 0);
+  FastScene fast(world, {});
+  auto camera = Camera::lookAt({0, 5, 40}, {0, 0, 0}, {0, 1, 0}, 50);
+  RenderSettings s;
+  s.eyeAtOrigin = true;
+  PrimaryFrame alone, shared;
+  fast.preparePrimary(*camera, s, alone);
+  auto pool = makeThreadPool(2);
+  fast.preparePrimary(*camera, s, shared, pool.get());
+  ASSERT_EQ(alone.spheres[0].size(), 200000u);
+  ASSERT_EQ(shared.spheres[0].size(), alone.spheres[0].size());
+  for (size_t k = 0; k < alone.spheres[0].size(); ++k) {
+    const fast::EyeSphere &a = alone.spheres[0][k], &b = shared.spheres[0][k];
+    ASSERT_TRUE(a.p == b.p && a.c == b.c && a.r2 == b.r2) << "sphere " << k;
+  }
+}
 
 TEST(PrimaryPackets, RaysFromElsewhereTakeTheGeneralPath) {
   const Scene scene = loadScene(kScenes / "mirrors.json");
