@@ -25,7 +25,8 @@ struct SubsampleSettings {
   // Splits allowed below a base cell (cells stop at one pixel anyway). One
   // by default: on every thesis scene at 80x60, tracing a mixed half cell's
   // pixels in packets gave as good a picture as splitting it to the pixel,
-  // and mostly in less time (docs/BENCHMARKS.md, "Adaptive subsampling").
+  // in less time ("80x60 interpolate" against "... to the pixel" in
+  // docs/BENCHMARKS.md, "Adaptive subsampling").
   int depth = 1;
   UniformFill fill = UniformFill::Interpolate;
   EdgeFill edge = EdgeFill::Trace;

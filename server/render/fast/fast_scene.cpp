@@ -79,10 +79,10 @@ void buildBvh(Part& part, std::span<const Aabb> boxes) {
   BvhOptions options;
   // A part whose packed primitives outgrow the caches (40 bytes each) waits
   // on memory for every level it walks: leaves of up to eight make its tree
-  // shallower. Measured: the generated 1M-triangle mesh's primary and
-  // shadow rays 0.77-0.79x Embree's packets with leaves of 4, 0.83-0.84x
-  // with 8; a million spheres 10-15% faster; the 70k-triangle bunny's
-  // shadow rays slower with 8 (0.82x to 0.75x), so smaller parts keep 4.
+  // shallower. paprsek-bench --section mesh: the generated 1M-triangle
+  // mesh's primary and shadow rays 0.77-0.79x Embree's packets with leaves
+  // of 4, 0.83-0.84x with 8; the 70k-triangle bunny's shadow rays slower
+  // with 8 (0.82x to 0.75x), so smaller parts keep 4.
   constexpr size_t kLargePart = size_t(1) << 17;
   constexpr int kLargePartLeaf = 8;
   if (boxes.size() > kLargePart) options.maxLeafSize = kLargePartLeaf;

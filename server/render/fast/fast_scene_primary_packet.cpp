@@ -30,25 +30,24 @@ struct PrimaryTests {
                    vmask<N> lanes) const {
     const int32_t id = fast::primitiveId(pi, false, index);
     const bool pre = part.precomputed;
-    if (f.eyeRelative && pre && part.allSpheres) {  // all it reads is the eye's sphere
-      vfloat<N> t(0.0f);
-      const vmask<N> hit = lanes && fast::eyeSphereHits(r, f.spheres[pi][index], t);
-      c.intersectionTests += uint64_t(stdx::popcount(lanes));
-      return fast::commit(r, hit, id, t, vfloat<N>(0.0f), vfloat<N>(0.0f));
-    }
-    const PackedPrimitive& p = part.packed[index];
-    if (p.kind == PackedPrimitive::Other)
-      return fast::testPacket(part.bounded[index], pre, id, r, lanes, c);
-    if (!f.eyeRelative) return fast::testPacked(p, pre, id, r, lanes, c);
     vfloat<N> t(0.0f), u(0.0f), v(0.0f);
     vmask<N> hit;
-    if (p.kind == PackedPrimitive::Sphere) {
-      const fast::EyeSphere s = pre ? f.spheres[pi][p.slot] : fast::eyeSphere(p.a, p.e1.x, f.eye);
-      hit = lanes && fast::eyeSphereHits(r, s, t);
-    } else if (pre) {
-      hit = lanes && fast::eyeTriangleHits(r, f.eye, p.a, p.e1, p.e2, t, u, v);
+    if (f.eyeRelative && pre && part.allSpheres) {
+      // Every slot a sphere whose slot is its index: the packed primitive is not read.
+      hit = lanes && fast::eyeSphereHits(r, f.spheres[pi][index], t);
     } else {
-      hit = lanes && fast::eyeTriangleHits(r, f.eye, p.a, p.e1 - p.a, p.e2 - p.a, t, u, v);
+      const PackedPrimitive& p = part.packed[index];
+      if (p.kind == PackedPrimitive::Other)
+        return fast::testPacket(part.bounded[index], pre, id, r, lanes, c);
+      if (!f.eyeRelative) return fast::testPacked(p, pre, id, r, lanes, c);
+      if (p.kind == PackedPrimitive::Sphere) {
+        const fast::EyeSphere s = pre ? f.spheres[pi][p.slot] : fast::eyeSphere(p.a, p.e1.x, f.eye);
+        hit = lanes && fast::eyeSphereHits(r, s, t);
+      } else if (pre) {
+        hit = lanes && fast::eyeTriangleHits(r, f.eye, p.a, p.e1, p.e2, t, u, v);
+      } else {
+        hit = lanes && fast::eyeTriangleHits(r, f.eye, p.a, p.e1 - p.a, p.e2 - p.a, t, u, v);
+      }
     }
     c.intersectionTests += uint64_t(stdx::popcount(lanes));
     return fast::commit(r, hit, id, t, u, v);
