@@ -23,10 +23,6 @@ float area(const BvhNode& n) { return Aabb{n.lo, n.hi}.surfaceArea(); }
 
 }  // namespace
 
-Aabb WideNode::box(int slot) const {
-  return {{loX[slot], loY[slot], loZ[slot]}, {hiX[slot], hiY[slot], hiZ[slot]}};
-}
-
 uint32_t WideBvh::collapseNode(const Bvh& bvh, uint32_t binary, int depth) {
   depth_ = std::max(depth_, depth);
   const std::span<const BvhNode> in = bvh.nodes();

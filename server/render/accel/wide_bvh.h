@@ -20,7 +20,9 @@ struct alignas(64) WideNode {
   uint16_t count[kWidth];  // leaf: number of primitives; 0 for an inner child
   uint32_t used = 0;       // children in use, from slot 0
 
-  Aabb box(int slot) const;
+  Aabb box(int slot) const {  // in the header: the walks call it for every child they enter
+    return {{loX[slot], loY[slot], loZ[slot]}, {hiX[slot], hiY[slot], hiZ[slot]}};
+  }
 };
 
 class WideBvh {

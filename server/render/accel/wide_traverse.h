@@ -6,6 +6,7 @@
 // lane, so a coherent packet pays for its walk about as much as one ray.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -85,6 +86,13 @@ PAPRSEK_SIMD_INLINE WideLanes childEntries(const WideNode& n, const PacketInterv
   return tNear;
 }
 
+/// Bit k set when child k's entry `t[k]` is not a miss.
+PAPRSEK_SIMD_INLINE unsigned enteredSlots(const float* t) {
+  unsigned bits = 0;
+  for (int k = 0; k < WideNode::kWidth; ++k) bits |= unsigned(t[k] != kWideMiss) << k;
+  return bits;
+}
+
 }  // namespace detail
 
 /// The interval of the active lanes of `p`; false when their directions
@@ -136,12 +144,14 @@ PAPRSEK_SIMD_FLATTEN void wideTraversePacket(const WideBvh& bvh, const SlabPacke
   int top = 0;
   float far = detail::laneMax(tMax, active);
   auto expand = [&](uint32_t index) {
+    const WideNode& n = nodes[index];
     alignas(32) float t[WideNode::kWidth];
-    detail::childEntries(nodes[index], f, far).copy_to(t, stdx::element_aligned);
+    detail::childEntries(n, f, far).copy_to(t, stdx::element_aligned);
     const int first = top;
-    for (uint32_t k = 0; k < nodes[index].used; ++k) {
-      if (t[k] == detail::kWideMiss) continue;
-      const WideNode& n = nodes[index];
+    // Only the children entered, without a branch per slot (unused slots
+    // hold empty boxes, which every interval misses).
+    for (unsigned entered = detail::enteredSlots(t); entered != 0; entered &= entered - 1) {
+      const uint32_t k = uint32_t(std::countr_zero(entered));
       if (n.count[k] == 0)
         detail::prefetchNode(nodes[n.child[k]]);
       else
