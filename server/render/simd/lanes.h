@@ -17,6 +17,8 @@
 // out-of-line calls once a function is large; the hot kernels inline them.
 #define PAPRSEK_SIMD_INLINE [[gnu::always_inline]] inline
 #define PAPRSEK_SIMD_FLATTEN [[gnu::flatten]]
+// The same for a lambda (after its parameter list).
+#define PAPRSEK_SIMD_INLINE_LAMBDA __attribute__((always_inline))
 
 namespace paprsek {
 

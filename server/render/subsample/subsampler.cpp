@@ -62,7 +62,8 @@ void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const gri
   const grid::Rgb& d = g.samples[cell.corners[grid::kBottomRight]].color;
   const float w = box.x1 - box.x0, h = box.y1 - box.y0;
   const V lane([](int i) { return float(i); });
-  auto byte = [](V v) {
+  // Inlined by force: GCC 12 left it a call for every channel of eight pixels.
+  auto byte = [](V v) PAPRSEK_SIMD_INLINE_LAMBDA {
     where(v < 0.0f, v) = 0.0f;
     where(v > 1.0f, v) = 1.0f;
     I q = stdx::static_simd_cast<I>(v * 255.0f + 0.5f);
