@@ -18,9 +18,16 @@ constexpr uint8_t kMagic[4] = {'P', 'G', 'R', 'D'};
 constexpr uint8_t kVersion = 3;  // 2: samples predicted; 3: traced pixels too
 constexpr float kFixedScale = 4096.0f;
 
+/// std::round (halves away from zero) without its library call: every
+/// sample a renderer makes is quantised, five values each.
+float roundHalfAway(float x) {
+  const float a = std::fabs(x), down = std::floor(a);  // a - down is exact
+  return std::copysign(a - down >= 0.5f ? down + 1 : down, x);
+}
+
 constexpr float kCoordinateScale = 65536.0f;
 int32_t coordinateToFixed(float t) {
-  return int32_t(std::lround(std::clamp(t, -16383.0f, 16383.0f) * kCoordinateScale));
+  return int32_t(roundHalfAway(std::clamp(t, -16383.0f, 16383.0f) * kCoordinateScale));
 }
 
 uint16_t toFixed(float c) { return uint16_t(std::lround(quantizeChannel(c) * kFixedScale)); }
@@ -132,7 +139,7 @@ void readColors(Reader& r, const SamplePrediction& prediction, std::vector<Sampl
 
 float quantizeChannel(float c) {
   if (!(c > 0)) return 0;  // also NaN
-  return std::min(std::round(c * kFixedScale), 65535.0f) / kFixedScale;
+  return std::min(roundHalfAway(c * kFixedScale), 65535.0f) / kFixedScale;
 }
 
 Rgb quantize(Rgb c) { return {quantizeChannel(c.r), quantizeChannel(c.g), quantizeChannel(c.b)}; }
