@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -30,6 +31,25 @@ TEST(GridCodec, PredictorsNameOnlyEarlierSamples) {
     splits += p.kind == Predictor::Mean2 || p.kind == Predictor::Mean4;
   }
   EXPECT_EQ(splits, g.samples.size() - size_t(g.baseWidth + 1) * size_t(g.baseHeight + 1));
+}
+
+// Quantisation rounds as std::round does (halves away from zero) on the
+// fixed-point steps of colours (1/4096) and texture coordinates (1/65536),
+// ties and their neighbours included.
+TEST(GridCodec, QuantisationRoundsHalvesAwayFromZero) {
+  for (int i = 0; i < 200000; ++i) {
+    const float steps = float(i) * 0.25f;  // whole, quarter and half steps
+    for (float nudge : {-1e-3f, 0.0f, 1e-3f}) {
+      const float c = (steps + nudge) / 4096.0f;
+      ASSERT_EQ(quantizeChannel(c), std::min(std::round(c * 4096.0f), 65535.0f) / 4096.0f) << c;
+      const float t = (steps + nudge) / 65536.0f;
+      ASSERT_EQ(quantizeCoordinate(t), std::round(t * 65536.0f) / 65536.0f) << t;
+      ASSERT_EQ(quantizeCoordinate(-t), std::round(-t * 65536.0f) / 65536.0f) << -t;
+    }
+  }
+  EXPECT_EQ(quantizeChannel(-1.0f), 0.0f);
+  EXPECT_EQ(quantizeChannel(std::nanf("")), 0.0f);
+  EXPECT_EQ(quantizeChannel(1e9f), 65535.0f / 4096.0f);
 }
 
 /// A base grid of w x h cells over a smooth horizontal gradient.
