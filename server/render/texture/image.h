@@ -1,11 +1,20 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "render/math/vec.h"
 
 namespace paprsek {
+
+/// b / 255.0f for every byte b: looked up, not divided, by the texture
+/// samplers (four texels of three channels each per bilinear sample).
+inline const std::array<float, 256> kByteToUnit = [] {
+  std::array<float, 256> t{};
+  for (int b = 0; b < 256; ++b) t[size_t(b)] = float(b) / 255.0f;
+  return t;
+}();
 
 /// 8-bit RGB image, rows top to bottom, 3 bytes per pixel.
 struct Image8 {
@@ -25,7 +34,7 @@ struct Image8 {
   }
   Color color(int x, int y) const {
     const uint8_t* p = at(x, y);
-    return {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f};
+    return {kByteToUnit[p[0]], kByteToUnit[p[1]], kByteToUnit[p[2]]};
   }
 };
 

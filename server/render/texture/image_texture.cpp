@@ -9,7 +9,11 @@ namespace paprsek {
 namespace {
 
 int wrapIndex(int i, int n) {
-  int m = i % n;
+  // The samplers' indices lie within one period of [0, n) (their
+  // coordinates are reduced first): no division for those.
+  if (i >= 0 && i < n) return i;
+  if (i >= -n && i < 2 * n) return i < 0 ? i + n : i - n;
+  const int m = i % n;
   return m < 0 ? m + n : m;
 }
 
