@@ -82,6 +82,13 @@ TEST(WideBvh, KeepsEverySlotOnceAndBoxesHoldTheirPrimitives) {
   int leaves = 0;
   collectSlots(wide, 0, seen, leaves);
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+  // The walks visit the slots an interval enters, not the first `used`:
+  // the others must hold boxes that every interval misses.
+  for (const WideNode& n : wide.nodes())
+    for (int k = int(n.used); k < WideNode::kWidth; ++k) {
+      const Aabb box = n.box(k);
+      EXPECT_TRUE(box.lo.x > box.hi.x && box.lo.y > box.hi.y && box.lo.z > box.hi.z);
+    }
   for (const WideNode& n : wide.nodes())
     for (uint32_t k = 0; k < n.used; ++k) {
       if (n.count[k] == 0) continue;
