@@ -18,16 +18,20 @@ constexpr uint8_t kMagic[4] = {'P', 'G', 'R', 'D'};
 constexpr uint8_t kVersion = 3;  // 2: samples predicted; 3: traced pixels too
 constexpr float kFixedScale = 4096.0f;
 
-/// std::round (halves away from zero) without its library call: every
-/// sample a renderer makes is quantised, five values each.
-float roundHalfAway(float x) {
-  const float a = std::fabs(x), down = std::floor(a);  // a - down is exact
-  return std::copysign(a - down >= 0.5f ? down + 1 : down, x);
-}
+/// std::lround (halves away from zero) of a magnitude below 2^31, without
+/// the library call and without a branch on the fraction, which no
+/// predictor guesses: every sample a renderer makes is quantised, eleven
+/// values each. Adding the float just below a half rounds exactly as
+/// std::round does (checked on every float), where adding a half would
+/// round 0.49999997 up.
+constexpr float kJustBelowHalf = 0.49999997f;
+int32_t roundMagnitude(float a) { return int32_t(a + kJustBelowHalf); }
 
 constexpr float kCoordinateScale = 65536.0f;
 int32_t coordinateToFixed(float t) {
-  return int32_t(roundHalfAway(std::clamp(t, -16383.0f, 16383.0f) * kCoordinateScale));
+  const float x = std::clamp(t, -16383.0f, 16383.0f) * kCoordinateScale;
+  const int32_t magnitude = roundMagnitude(std::fabs(x));
+  return x < 0 ? -magnitude : magnitude;
 }
 
 uint16_t toFixed(float c) { return uint16_t(std::lround(quantizeChannel(c) * kFixedScale)); }
@@ -138,8 +142,9 @@ void readColors(Reader& r, const SamplePrediction& prediction, std::vector<Sampl
 }  // namespace
 
 float quantizeChannel(float c) {
-  if (!(c > 0)) return 0;  // also NaN
-  return std::min(roundHalfAway(c * kFixedScale), 65535.0f) / kFixedScale;
+  // In this order std::max gives 0 for NaN too.
+  const float fixed = std::min(65535.0f, std::max(0.0f, c * kFixedScale));
+  return float(roundMagnitude(fixed)) / kFixedScale;
 }
 
 Rgb quantize(Rgb c) { return {quantizeChannel(c.r), quantizeChannel(c.g), quantizeChannel(c.b)}; }

@@ -47,6 +47,11 @@ TEST(GridCodec, QuantisationRoundsHalvesAwayFromZero) {
       ASSERT_EQ(quantizeCoordinate(-t), std::round(-t * 65536.0f) / 65536.0f) << -t;
     }
   }
+  // The largest float below a half, which rounding by adding a half takes up.
+  const float justBelowHalf = std::nextafter(0.5f, 0.0f);
+  EXPECT_EQ(quantizeChannel(justBelowHalf / 4096.0f), 0.0f);
+  EXPECT_EQ(quantizeCoordinate(justBelowHalf / 65536.0f), 0.0f);
+  EXPECT_EQ(quantizeCoordinate(-justBelowHalf / 65536.0f), 0.0f);
   EXPECT_EQ(quantizeChannel(-1.0f), 0.0f);
   EXPECT_EQ(quantizeChannel(std::nanf("")), 0.0f);
   EXPECT_EQ(quantizeChannel(1e9f), 65535.0f / 4096.0f);
