@@ -67,6 +67,9 @@ GridCellPass::GridCellPass()
   texturedTexture_ = bufferTexture(texturedSamples_, GL_RGBA32F);
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels_);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);
+  GLfloat pointSizes[2] = {1, 1};
+  glGetFloatv(GL_POINT_SIZE_RANGE, pointSizes);
+  largestPoint_ = std::max(1, int(pointSizes[1]));
 }
 
 GridCellPass::~GridCellPass() {
@@ -112,11 +115,18 @@ void GridCellPass::reserveQuads(size_t cells) {
   glBindVertexArray(0);
 }
 
-void GridCellPass::drawQuads(const CellRun& run) {
-  if (run.count == 0) return;
-  // The base vertex makes gl_VertexID count from the run's first cell.
-  glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(run.count * 6), GL_UNSIGNED_INT, nullptr,
-                           GLint(run.first * 4));
+void GridCellPass::drawRun(const GlProgram& p, const CellRun& run) {
+  const GLint points = p.uniform("points");
+  if (run.points > 0) {
+    glUniform1i(points, GL_TRUE);
+    glDrawArrays(GL_POINTS, GLint(run.first), GLsizei(run.points));
+  }
+  if (run.count > run.points) {
+    glUniform1i(points, GL_FALSE);
+    // The base vertex makes gl_VertexID count from the first quad's cell.
+    glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei((run.count - run.points) * 6), GL_UNSIGNED_INT,
+                             nullptr, GLint((run.first + run.points) * 4));
+  }
 }
 
 void GridCellPass::use(const GlProgram& p, int width, int height) {
@@ -127,6 +137,7 @@ void GridCellPass::use(const GlProgram& p, int width, int height) {
 
 void GridCellPass::draw(const GridDrawList& list, int width, int height,
                         const GridTextures& textures, uint16_t scene) {
+  glEnable(GL_PROGRAM_POINT_SIZE);
   glBindVertexArray(vertexArray_);
   bindTexture(kCellsUnit, GL_TEXTURE_BUFFER, cellTexture_);
   drawUntextured(list, width, height);
@@ -136,6 +147,7 @@ void GridCellPass::draw(const GridDrawList& list, int width, int height,
   bindTexture(kCellsUnit, GL_TEXTURE_BUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);
+  glDisable(GL_PROGRAM_POINT_SIZE);
 }
 
 void GridCellPass::drawUntextured(const GridDrawList& list, int width, int height) {
@@ -143,12 +155,12 @@ void GridCellPass::drawUntextured(const GridDrawList& list, int width, int heigh
   if (list.interpolated.count > 0) {
     use(interpolated_, width, height);
     glUniform1i(interpolated_.uniform("colors"), kSamplesUnit);
-    drawQuads(list.interpolated);
+    drawRun(interpolated_, list.interpolated);
   }
   if (list.corner.count > 0) {
     use(corner_, width, height);
     glUniform1i(corner_.uniform("colors"), kSamplesUnit);
-    drawQuads(list.corner);
+    drawRun(corner_, list.corner);
   }
 }
 
@@ -164,7 +176,7 @@ void GridCellPass::drawTextured(const GridDrawList& list, int width, int height,
     bindTexture(kImageUnit, GL_TEXTURE_2D, t->texture);
     glUniform1f(textured_.uniform("period"), t->period);
     glUniform1i(textured_.uniform("repeatWrap"), t->repeat);
-    drawQuads(g.run);
+    drawRun(textured_, g.run);
   }
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // Draws a grid's leaf cells, but the traced ones (traced_layer.h), into the
 // bound framebuffer of the traced size: the cell records and the samples as
-// texture buffers, and a quad of two triangles per cell from a shared index
-// buffer: a draw per fill, with its own program, and per texture. One draw
-// of many quads, not instances: software rasterisers pay per instance.
+// texture buffers, and a point per cell (grid_shaders.h), or a quad of two
+// triangles from a shared index buffer for a cell larger than the GPU's
+// points: a draw per fill, with its own program, and per texture. One draw
+// of many primitives, not instances: software rasterisers pay per instance.
 
 #include <epoxy/gl.h>
 
@@ -47,6 +48,8 @@ class GridCellPass {
   /// Why `grid` cannot be drawn on this GPU (too many cells or samples for
   /// its limits), or nothing.
   std::optional<std::string> checkLimits(const grid::GridFrame& grid) const;
+  /// The longest cell side, in pixels, drawn as a point (buildDrawList).
+  int largestPoint() const { return largestPoint_; }
   /// Uploads the frame's cells and samples.
   void upload(const GridDrawList& list);
   /// Draws them into the bound framebuffer, whose viewport is the traced
@@ -56,7 +59,7 @@ class GridCellPass {
 
  private:
   void reserveQuads(size_t cells);
-  void drawQuads(const CellRun& run);
+  void drawRun(const GlProgram& program, const CellRun& run);
   void use(const GlProgram& program, int width, int height);
   void drawUntextured(const GridDrawList& list, int width, int height);
   void drawTextured(const GridDrawList& list, int width, int height, const GridTextures& textures,
@@ -70,6 +73,7 @@ class GridCellPass {
       texturedSamples_{GL_TEXTURE_BUFFER};
   GLuint cellTexture_ = 0, colorTexture_ = 0, texturedTexture_ = 0;  // views of them
   GLint maxBufferTexels_ = 0, maxTextureSize_ = 0;
+  int largestPoint_ = 1;
 };
 
 }  // namespace paprsek::client

@@ -1,6 +1,7 @@
 #include "view/grid_draw_list.h"
 
 #include <algorithm>
+#include <tuple>
 
 #include "grid/cell_geometry.h"
 #include "grid/reconstruct.h"
@@ -43,32 +44,46 @@ void packSamples(const GridFrame& grid, bool anyTextured, GridDrawList& list) {
   }
 }
 
-/// Sorts the textured cells by texture and makes a group of each texture.
-void groupTextured(const GridFrame& grid, std::vector<CellRecord>& cells, GridDrawList& list) {
-  auto textureOf = [&](const CellRecord& c) {
-    return grid.samples[c.corners[grid::kTopLeft]].texture;
+bool fitsPoint(const CellRecord& c, int largestPoint) {
+  return c.pixels[1] - c.pixels[0] <= largestPoint && c.pixels[3] - c.pixels[2] <= largestPoint;
+}
+
+/// Sorts the textured cells by texture, those of a texture that fit a
+/// point first, and makes a group of each texture. Cells of a key stay in
+/// image order (no two share a top left pixel), and std::sort, unlike
+/// std::stable_sort, needs no buffer each frame.
+void groupTextured(const GridFrame& grid, std::vector<CellRecord>& cells, int largestPoint,
+                   GridDrawList& list) {
+  auto keyOf = [&](const CellRecord& c) {
+    return std::tuple(grid.samples[c.corners[grid::kTopLeft]].texture, !fitsPoint(c, largestPoint),
+                      c.pixels[2], c.pixels[0]);
   };
-  std::stable_sort(cells.begin(), cells.end(), [&](const CellRecord& a, const CellRecord& b) {
-    return textureOf(a) < textureOf(b);
-  });
+  std::sort(cells.begin(), cells.end(),
+            [&](const CellRecord& a, const CellRecord& b) { return keyOf(a) < keyOf(b); });
   for (const CellRecord& c : cells) {
-    const int32_t texture = textureOf(c);
+    const auto [texture, quad, row, column] = keyOf(c);
     if (list.groups.empty() || list.groups.back().texture != texture)
-      list.groups.push_back({texture, {uint32_t(list.cells.size()), 0}});
-    ++list.groups.back().run.count;
+      list.groups.push_back({texture, {uint32_t(list.cells.size()), 0, 0}});
+    CellRun& run = list.groups.back().run;
+    ++run.count;
+    run.points += !quad;
     list.cells.push_back(c);
   }
 }
 
-CellRun append(std::vector<CellRecord>& cells, const std::vector<CellRecord>& run) {
-  CellRun r{uint32_t(cells.size()), uint32_t(run.size())};
+/// Appends `run`, the cells that fit a point first (few do not: std::partition
+/// moves only those, and needs no buffer).
+CellRun append(std::vector<CellRecord>& cells, std::vector<CellRecord>& run, int largestPoint) {
+  const auto quads = std::partition(
+      run.begin(), run.end(), [&](const CellRecord& c) { return fitsPoint(c, largestPoint); });
+  CellRun r{uint32_t(cells.size()), uint32_t(run.size()), uint32_t(quads - run.begin())};
   cells.insert(cells.end(), run.begin(), run.end());
   return r;
 }
 
 }  // namespace
 
-void buildDrawList(const GridFrame& grid, GridDrawList& list) {
+void buildDrawList(const GridFrame& grid, GridDrawList& list, int largestPoint) {
   for (auto& run : list.byFill) run.clear();
   bool anyTextured = false;
   for (const Cell& cell : grid.cells) {
@@ -82,9 +97,9 @@ void buildDrawList(const GridFrame& grid, GridDrawList& list) {
   list.cells.clear();
   list.groups.clear();
   list.cells.reserve(grid.cells.size());
-  list.interpolated = append(list.cells, list.byFill[int(CellFill::Interpolate)]);
-  list.corner = append(list.cells, list.byFill[int(CellFill::Corner)]);
-  groupTextured(grid, list.byFill[int(CellFill::Textured)], list);
+  list.interpolated = append(list.cells, list.byFill[int(CellFill::Interpolate)], largestPoint);
+  list.corner = append(list.cells, list.byFill[int(CellFill::Corner)], largestPoint);
+  groupTextured(grid, list.byFill[int(CellFill::Textured)], largestPoint, list);
   packSamples(grid, anyTextured, list);
   placeTracedPixels(grid, list.traced);
 }

@@ -1,10 +1,11 @@
 #pragma once
 // The grid view's GLSL: the reconstruction rule of common/grid/reconstruct.h
-// on the GPU, a program per fill. No vertex attributes: vertex 4c + k is
-// corner k of cell c, whose record (grid_draw_list.h) and samples the
-// vertex stage reads from texture buffers; its quad covers exactly the
-// cell's pixels; the fragment stage finds the pixel centre from
-// gl_FragCoord and blends the corners there, as the CPU does.
+// on the GPU, a program per fill. No vertex attributes: cell c is vertex c,
+// drawn as a point, or vertices 4c .. 4c + 3, the corners of its quad (the
+// uniform `points` tells which); the vertex stage reads the cell's record
+// (grid_draw_list.h) and samples from texture buffers; the fragment stage
+// finds the pixel centre from gl_FragCoord, keeps the cell's pixels and
+// blends the corners there, as the CPU does to within a rounding.
 
 #include <string>
 

@@ -5,6 +5,7 @@
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -132,6 +133,17 @@ TEST_F(GridView, EveryFillMatchesTheSoftwareReconstruction) {
                                          .splitChance = 0.7,
                                          .textures = 3,
                                          .seed = 8}},
+      // Points of cells more than twice as wide as tall would be centred
+      // below the image, which GL drops (Mesa's software rasteriser draws
+      // them anyway): they are placed to end at its edge instead.
+      {"long cells at the edges", GridRecipe{.width = 320,
+                                             .height = 24,
+                                             .baseWidth = 4,
+                                             .baseHeight = 1,
+                                             .depth = 1,
+                                             .splitChance = 0.5,
+                                             .textures = 3,
+                                             .seed = 9}},
   };
   for (const Case& c : cases) {
     const grid::GridFrame g = buildGrid(c.recipe);
@@ -143,6 +155,30 @@ TEST_F(GridView, EveryFillMatchesTheSoftwareReconstruction) {
     expectClose(d, c.name);
     RecordProperty(std::string("psnr_db ") + c.name, std::to_string(d.psnrDb));
   }
+}
+
+// Cells are points up to the GPU's largest point, quads above it.
+TEST_F(GridView, CellsLargerThanTheGpusPointsAreDrawnToo) {
+  GLfloat range[2] = {1, 1};
+  open(64, 64);
+  glGetFloatv(GL_POINT_SIZE_RANGE, range);
+  const int side = int(range[1]) + 1;  // a base cell a pixel wider than a point
+  if (2 * side > 2048) GTEST_SKIP() << "points of " << range[1] << " pixels";
+  const std::vector<grid::TextureBitmap> bitmaps = testBitmaps(2, 11);
+  setTextures(bitmaps);
+  const grid::GridFrame g = buildGrid(GridRecipe{.width = 2 * side,
+                                                 .height = side,
+                                                 .baseWidth = 2,
+                                                 .baseHeight = 1,
+                                                 .depth = 2,
+                                                 .splitChance = 0.5,
+                                                 .seed = 12});
+  ASSERT_TRUE(std::any_of(g.cells.begin(), g.cells.end(), [](const grid::Cell& c) {
+    return c.level == 0 && c.fill != grid::CellFill::Traced;
+  })) << "no drawn cell larger than a point";
+  present(frameOf(g));
+  ImageDifference d = compareImages(view_->readTraced().rgb, reconstructed(g, bitmaps));
+  expectClose(d, "cells larger than points");
 }
 
 TEST_F(GridView, TheWindowShowsTheFrameOneToOne) {

@@ -27,7 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (ReceivedFrame& frame : recording.frames) {
     if (frame.mode != paprsek::proto::StreamMode::Grid) continue;
     decodeGridPayload(frame);
-    if (frame.grid) buildDrawList(*frame.grid, list);
+    // A small largest point, so that both points and quads are made.
+    if (frame.grid) buildDrawList(*frame.grid, list, 8);
   }
   return 0;
 }
