@@ -237,9 +237,10 @@ void ClientApp::drawFrame() {
   int w = window_.framebufferWidth(), h = window_.framebufferHeight();
   glViewport(0, 0, w, h);
   glClearColor(0.08f, 0.08f, 0.1f, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  FrameView* view = shown_ ? views_.at(shown_->mode).get() : nullptr;
+  clearAround(view ? view->shownRect(w, h) : ViewportRect{}, w, h);
   auto start = Clock::now();
-  if (shown_) views_.at(shown_->mode)->draw(w, h);
+  if (view) view->draw(w, h);
   hud_.cost.drawMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   // Screenshots are the picture alone, read before the HUD is drawn.
   for (const std::string& path : std::exchange(shotsDue_, {})) {

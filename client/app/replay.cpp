@@ -87,7 +87,7 @@ int runReplay(const ClientOptions& o) {
     double cpuDrawStart = threadCpuMs();
     int w = window.framebufferWidth(), h = window.framebufferHeight();
     glViewport(0, 0, w, h);
-    glClear(GL_COLOR_BUFFER_BIT);
+    clearAround(view.shownRect(w, h), w, h);
     view.draw(w, h);
     glFinish();  // the software rasteriser's work counts too
     cost.drawMs = msSince(drawStart);

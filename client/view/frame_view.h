@@ -15,6 +15,13 @@ class FrameRejected : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The rectangle of a frame of `frameW x frameH` letterboxed into the
+/// framebuffer: x, y, width, height in GL (bottom-up) coordinates.
+struct ViewportRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+ViewportRect letterbox(int frameW, int frameH, int framebufferW, int framebufferH);
+
 /// Where a frame's time went on the client (milliseconds).
 struct FrameCost {
   double decodeMs = 0;
@@ -33,15 +40,15 @@ class FrameView {
   /// aspect ratio; nothing when no frame came yet.
   virtual void draw(int framebufferWidth, int framebufferHeight) = 0;
   virtual bool hasFrame() const = 0;
+  /// Where draw() puts the newest frame; empty when no frame came yet.
+  virtual ViewportRect shownRect(int framebufferWidth, int framebufferHeight) const = 0;
   /// The grid lines overlay (G); views without a grid ignore it.
   virtual void showGridLines(bool) {}
 };
 
-/// The rectangle of a frame of `frameW x frameH` letterboxed into the
-/// framebuffer: x, y, width, height in GL (bottom-up) coordinates.
-struct ViewportRect {
-  int x = 0, y = 0, width = 0, height = 0;
-};
-ViewportRect letterbox(int frameW, int frameH, int framebufferW, int framebufferH);
+/// Clears the framebuffer around `shown` with the current clear colour: a
+/// frame covers its rectangle, and a software rasteriser clears by writing
+/// every pixel (a third of a millisecond a frame at 1280x720).
+void clearAround(const ViewportRect& shown, int framebufferWidth, int framebufferHeight);
 
 }  // namespace paprsek::client

@@ -31,6 +31,9 @@ class GridFrameView final : public FrameView {
   void present(const ReceivedFrame& frame, FrameCost& cost) override;
   void draw(int framebufferWidth, int framebufferHeight) override;
   bool hasFrame() const override { return grid_ != nullptr; }
+  ViewportRect shownRect(int fbW, int fbH) const override {
+    return grid_ ? letterbox(frameWidth_, frameHeight_, fbW, fbH) : ViewportRect{};
+  }
   void showGridLines(bool on) override;
 
   /// Texture `id` of `scene` (decoded and validated) for its textured cells.

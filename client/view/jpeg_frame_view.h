@@ -19,6 +19,10 @@ class JpegFrameView final : public FrameView {
   void present(const ReceivedFrame& frame, FrameCost& cost) override;
   void draw(int framebufferWidth, int framebufferHeight) override;
   bool hasFrame() const override { return !stream_.empty(); }
+  ViewportRect shownRect(int fbW, int fbH) const override {
+    return stream_.empty() ? ViewportRect{}
+                           : letterbox(stream_.width(), stream_.height(), fbW, fbH);
+  }
 
  private:
   void blit(const ViewportRect& r);

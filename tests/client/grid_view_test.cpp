@@ -181,6 +181,26 @@ TEST_F(GridView, CellsLargerThanTheGpusPointsAreDrawnToo) {
   expectClose(d, "cells larger than points");
 }
 
+// The views' frames cover their letterbox: only the bars around it are cleared.
+TEST_F(GridView, ClearingAroundAFrameLeavesItsRectangle) {
+  open(200, 100);
+  auto redAt = [](const client::Pixels& p, int x) {
+    const uint8_t* rgb = &p.rgb[(size_t(p.height / 2) * size_t(p.width) + size_t(x)) * 3];
+    return rgb[0] == 255 && rgb[1] == 0;
+  };
+  glViewport(0, 0, 200, 100);
+  glClearColor(0, 1, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glClearColor(1, 0, 0, 1);
+  const client::ViewportRect shown = client::letterbox(100, 100, 200, 100);
+  client::clearAround(shown, 200, 100);
+  client::Pixels p = client::readFramebuffer(200, 100);
+  EXPECT_TRUE(redAt(p, 10) && redAt(p, 49) && redAt(p, 150) && redAt(p, 190));
+  EXPECT_FALSE(redAt(p, 50) || redAt(p, 100) || redAt(p, 149));
+  client::clearAround({}, 200, 100);  // no frame: all of it
+  EXPECT_TRUE(redAt(client::readFramebuffer(200, 100), 100));
+}
+
 TEST_F(GridView, TheWindowShowsTheFrameOneToOne) {
   open(317, 203);
   const std::vector<grid::TextureBitmap> bitmaps = testBitmaps(2, 9);
