@@ -1,7 +1,6 @@
 #include "view/grid_draw_list.h"
 
 #include <algorithm>
-#include <tuple>
 
 #include "grid/cell_geometry.h"
 #include "grid/reconstruct.h"
@@ -48,26 +47,28 @@ bool fitsPoint(const CellRecord& c, int largestPoint) {
   return c.pixels[1] - c.pixels[0] <= largestPoint && c.pixels[3] - c.pixels[2] <= largestPoint;
 }
 
-/// Sorts the textured cells by texture, those of a texture that fit a
-/// point first, and makes a group of each texture. Cells of a key stay in
-/// image order (no two share a top left pixel), and std::sort, unlike
-/// std::stable_sort, needs no buffer each frame.
-void groupTextured(const GridFrame& grid, std::vector<CellRecord>& cells, int largestPoint,
+/// Groups the textured cells by texture, those of a texture that fit a
+/// point first, each group in image order: a sort of one integer key per
+/// cell (texture, quad or point, index), cheaper than comparing records.
+void groupTextured(const GridFrame& grid, const std::vector<CellRecord>& cells, int largestPoint,
                    GridDrawList& list) {
-  auto keyOf = [&](const CellRecord& c) {
-    return std::tuple(grid.samples[c.corners[grid::kTopLeft]].texture, !fitsPoint(c, largestPoint),
-                      c.pixels[2], c.pixels[0]);
-  };
-  std::sort(cells.begin(), cells.end(),
-            [&](const CellRecord& a, const CellRecord& b) { return keyOf(a) < keyOf(b); });
-  for (const CellRecord& c : cells) {
-    const auto [texture, quad, row, column] = keyOf(c);
+  std::vector<uint64_t>& keys = list.textureKeys;
+  keys.clear();
+  for (uint32_t i = 0; i < cells.size(); ++i) {
+    const CellRecord& c = cells[i];
+    const auto texture =
+        uint32_t(grid.samples[c.corners[grid::kTopLeft]].texture);  // validated >= 0
+    keys.push_back(uint64_t(texture) << 33 | uint64_t(!fitsPoint(c, largestPoint)) << 32 | i);
+  }
+  std::sort(keys.begin(), keys.end());
+  for (uint64_t key : keys) {
+    const auto texture = int32_t(key >> 33);
     if (list.groups.empty() || list.groups.back().texture != texture)
       list.groups.push_back({texture, {uint32_t(list.cells.size()), 0, 0}});
     CellRun& run = list.groups.back().run;
     ++run.count;
-    run.points += !quad;
-    list.cells.push_back(c);
+    run.points += !(key >> 32 & 1);
+    list.cells.push_back(cells[uint32_t(key)]);
   }
 }
 

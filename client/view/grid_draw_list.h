@@ -51,7 +51,9 @@ struct GridDrawList {
   std::vector<float> colors;         // 4 per sample: r, g, b, 0
   std::vector<float> textured;  // 8 per sample when any cell is textured: u, v, modulate, add, 0
   TracedLayer traced;           // the Traced cells, drawn by none of the runs
-  std::vector<CellRecord> byFill[grid::kCellFillCount];  // scratch, kept for its storage
+  // Scratch, kept for its storage.
+  std::vector<CellRecord> byFill[grid::kCellFillCount];
+  std::vector<uint64_t> textureKeys;
 };
 
 /// Fills `list` from a validated grid (decodeGrid validates), reusing its
