@@ -34,22 +34,25 @@ CornerBytes cornerBytes(const GridFrame& g, const Cell& c, int w, int h) {
   return out;
 }
 
-/// Calls each(offset, predicted) for every channel of every traced pixel,
-/// offset being its index in grid.tracedPixels.
+/// Calls each(offset, rgb, count) for every run of traced pixels that
+/// share a prediction: `count` pixels from byte `offset` of
+/// grid.tracedPixels predicted by the corner bytes `rgb`. Each row of a
+/// cell is two runs, its halves, each nearest one corner.
 template <class Each>
-void forEachTracedChannel(const GridFrame& g, Each&& each) {
+void forEachTracedRun(const GridFrame& g, Each&& each) {
   size_t at = 0;
   for (const Cell& c : g.cells) {
     if (c.fill != CellFill::Traced) continue;
     const CellBox box = cellBox(g, c);
     const int w = box.columns.size(), h = box.rows.size();
     const CornerBytes bytes = cornerBytes(g, c, w, h);  // once a cell, not once a pixel
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        // The nearest corner: the quadrant of the cell the pixel is in.
-        const int corner = (2 * i >= w ? kTopRight : kTopLeft) + (2 * j >= h ? 2 : 0);
-        for (uint8_t byte : bytes.rgb[corner]) each(at++, byte);
-      }
+    const int left = (w + 1) / 2;  // pixel i is in the right half when 2 i >= w
+    for (int j = 0; j < h; ++j) {
+      const int top = 2 * j >= h ? kBottomLeft : kTopLeft;
+      each(at, bytes.rgb[top], left);
+      each(at + size_t(left) * 3, bytes.rgb[top + 1], w - left);
+      at += size_t(w) * 3;
+    }
   }
 }
 
@@ -57,14 +60,19 @@ void forEachTracedChannel(const GridFrame& g, Each&& each) {
 
 std::vector<uint8_t> tracedResiduals(const GridFrame& g) {
   std::vector<uint8_t> out(g.tracedPixels.size());
-  forEachTracedChannel(
-      g, [&](size_t at, uint8_t predicted) { out[at] = uint8_t(g.tracedPixels[at] - predicted); });
+  const uint8_t* in = g.tracedPixels.data();
+  forEachTracedRun(g, [&](size_t at, const uint8_t* rgb, int count) {
+    for (size_t k = at; k < at + size_t(count) * 3; k += 3)
+      for (size_t ch = 0; ch < 3; ++ch) out[k + ch] = uint8_t(in[k + ch] - rgb[ch]);
+  });
   return out;
 }
 
 void restoreTracedPixels(GridFrame& g) {
-  forEachTracedChannel(g, [&](size_t at, uint8_t predicted) {
-    g.tracedPixels[at] = uint8_t(g.tracedPixels[at] + predicted);
+  uint8_t* pixels = g.tracedPixels.data();  // not through the vector: it could alias the bytes
+  forEachTracedRun(g, [&](size_t at, const uint8_t* rgb, int count) {
+    for (size_t k = at; k < at + size_t(count) * 3; k += 3)
+      for (size_t ch = 0; ch < 3; ++ch) pixels[k + ch] = uint8_t(pixels[k + ch] + rgb[ch]);
   });
 }
 
