@@ -4,6 +4,7 @@
 
 #include "render/core/tracer_impl.h"
 #include "render/fast/fast_queries.h"
+#include "render/fast/packet_bytes.h"
 #include "render/fast/packet_shader.h"
 #include "render/fast/primary_rays.h"
 
@@ -69,10 +70,10 @@ void FastTracer::renderPackets(const TileRect& tile, Image8& image, TraceCounter
           const RayPacket<N> rays = primaryRays<N>(request_.camera, px, py, s.width, s.height);
           sum.addScaled(shader.trace(rays, inside, 0, RayKind::Primary), vfloat<N>(1.0f), inside);
         }
+      sum.r *= inv, sum.g *= inv, sum.b *= inv;
+      const PacketBytes<N> bytes(sum);
       for (int lane = 0; lane < N; ++lane)
-        if (inside[lane])
-          storeColor(image.at(bx + lane % bw, by + lane / bw),
-                     Color{sum.r[lane], sum.g[lane], sum.b[lane]} * inv);
+        if (inside[lane]) bytes.store(lane, image.at(bx + lane % bw, by + lane / bw));
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "render/fast/packet_bytes.h"
 #include "render/fast/primary_rays.h"
 
 namespace paprsek {
@@ -50,6 +51,9 @@ size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, 
   const RenderSettings& s = request_.settings;
   size_t strays = 0;
   const int bw = std::min(x1 - x0, 4);
+  // Lane k is pixel (k % bw, k / bw) of its block.
+  const vfloat<N> laneX([&](int k) { return float(k % bw); });
+  const vfloat<N> laneY([&](int k) { return float(k / bw); });
   for (int by = y0; by < y1;) {
     const int bh = std::min(y1 - by, N / bw);
     for (int bx = x0; bx < x1; bx += bw) {
@@ -57,26 +61,25 @@ size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, 
       PacketPin<N> pin;
       pin.path = &path;
       pin.known = known;
+      pin.lanes = laneX < float(w) && laneY < float(bh);
       vfloat<N> px(float(bx) + 0.5f), py(float(by) + 0.5f);  // idle lanes repeat the first ray
-      for (int j = 0, lane = 0; j < bh; ++j)
-        for (int i = 0; i < w; ++i, ++lane) {
-          px[lane] = float(bx + i) + 0.5f, py[lane] = float(by + j) + 0.5f;
-          pin.lanes[lane] = true;
-        }
+      where(pin.lanes, px) = laneX + (float(bx) + 0.5f);
+      where(pin.lanes, py) = laneY + (float(by) + 0.5f);
       const RayPacket<N> rays = primaryRays(request_.camera, px, py, s.width, s.height);
       aim(px, py);
       shader_.pin(&pin);
       const ColorPacket<N> c = shader_.trace(rays, pin.lanes, 0, RayKind::Primary);
       shader_.pin(nullptr);
       const vmask<N> followed = pin.followed();
+      const PacketBytes<N> bytes(c);
       float xs[N], ys[N];
       uint8_t* strayed[N];
       int n = 0;
-      for (int j = 0, lane = 0; j < bh; ++j) {
+      for (int j = 0; j < bh; ++j) {
         uint8_t* p = image.at(bx, by + j);
-        for (int i = 0; i < w; ++i, ++lane, p += 3) {
+        for (int i = 0, lane = j * bw; i < w; ++i, ++lane, p += 3) {
           if (followed[lane]) {
-            storeColor(p, Color{c.r[lane], c.g[lane], c.b[lane]});
+            bytes.store(lane, p);
             continue;
           }
           xs[n] = px[lane], ys[n] = py[lane], strayed[n++] = p;
