@@ -27,6 +27,17 @@ void PointTracer::aim(const vfloat<kPointLanes>& x, const vfloat<kPointLanes>& y
 
 void PointTracer::trace(const float* x, const float* y, int count, Color* out,
                         const PacketRecord<kPointLanes>* record) {
+  const ColorPacket<kPointLanes> c = tracePacket(x, y, count, record);
+  for (int lane = 0; lane < count; ++lane) out[lane] = {c.r[lane], c.g[lane], c.b[lane]};
+}
+
+void PointTracer::trace(const float* x, const float* y, int count, uint8_t* const* pixels) {
+  const PacketBytes<kPointLanes> bytes(tracePacket(x, y, count, nullptr));
+  for (int lane = 0; lane < count; ++lane) bytes.store(lane, pixels[lane]);
+}
+
+ColorPacket<kPointLanes> PointTracer::tracePacket(const float* x, const float* y, int count,
+                                                  const PacketRecord<kPointLanes>* record) {
   const RenderSettings& s = request_.settings;
   vfloat<kPointLanes> px, py;
   vmask<kPointLanes> active(false);
@@ -42,7 +53,7 @@ void PointTracer::trace(const float* x, const float* y, int count, Color* out,
   shader_.record(record);
   const ColorPacket<kPointLanes> c = shader_.trace(rays, active, 0, RayKind::Primary);
   shader_.record(nullptr);
-  for (int lane = 0; lane < count; ++lane) out[lane] = {c.r[lane], c.g[lane], c.b[lane]};
+  return c;
 }
 
 size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, int y1,
@@ -87,9 +98,7 @@ size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, 
       }
       if (n == 0) continue;
       strays += size_t(n);
-      Color colors[N];
-      trace(xs, ys, n, colors);
-      for (int k = 0; k < n; ++k) storeColor(strayed[k], colors[k]);
+      trace(xs, ys, n, strayed);
     }
     by += bh;
   }

@@ -28,6 +28,8 @@ class PointTracer {
   /// each lane's path and lighting split.
   void trace(const float* x, const float* y, int count, Color* out,
              const PacketRecord<kPointLanes>* record = nullptr);
+  /// The same, writing each point's pixel bytes at pixels[i] (storeColor).
+  void trace(const float* x, const float* y, int count, uint8_t* const* pixels);
 
   /// Exact fill of a uniform cell's pixels [x0, x1) x [y0, y1) pinned to
   /// its corners' `path` (PacketPin), in packets of up to 4 x 4 pixels;
@@ -38,6 +40,8 @@ class PointTracer {
                      const uint32_t* known = nullptr);
 
  private:
+  ColorPacket<kPointLanes> tracePacket(const float* x, const float* y, int count,
+                                       const PacketRecord<kPointLanes>* record);
   /// Tells the shader where the packet's points lie, so that points within
   /// one screen tile test only its list (thesis 3.1.4).
   void aim(const vfloat<kPointLanes>& x, const vfloat<kPointLanes>& y);

@@ -214,14 +214,14 @@ struct Subsampler::Frame {
         for (size_t i = t * kEdgePixelsPerTask; i < end; i += kPointLanes) {
           const int n = int(std::min<size_t>(kPointLanes, end - i));
           float xs[kPointLanes], ys[kPointLanes];
-          Color colors[kPointLanes];
+          uint8_t* out[kPointLanes];
           for (int k = 0; k < n; ++k) {
-            xs[k] = float(pixels[i + size_t(k)] % uint32_t(image.width)) + 0.5f;
-            ys[k] = float(pixels[i + size_t(k)] / uint32_t(image.width)) + 0.5f;
+            const uint32_t pixel = pixels[i + size_t(k)];
+            xs[k] = float(pixel % uint32_t(image.width)) + 0.5f;
+            ys[k] = float(pixel / uint32_t(image.width)) + 0.5f;
+            out[k] = &image.pixels[size_t(pixel) * 3];
           }
-          tracer.trace(xs, ys, n, colors);
-          for (int k = 0; k < n; ++k)
-            storeColor(&image.pixels[size_t(pixels[i + size_t(k)]) * 3], colors[k]);
+          tracer.trace(xs, ys, n, out);
         }
       });
       for (const TraceCounters& c : taskCounters) total += c;
