@@ -112,7 +112,7 @@ void writeValues(Writer& w, const SamplePrediction& prediction, std::vector<int6
 /// storage: a grid has one such array per coded field.
 void readValues(Reader& r, const SamplePrediction& prediction, int64_t lo, int64_t hi,
                 const char* what, std::vector<int64_t>& values) {
-  std::fill(values.begin(), values.end(), 0);
+  if (!prediction.everyOnePresent()) std::fill(values.begin(), values.end(), 0);
   prediction.walk(values, [&](size_t i, int64_t predicted) {
     values[i] = predicted + r.signedDelta();
     if (values[i] < lo || values[i] > hi)
@@ -137,6 +137,25 @@ void readColors(Reader& r, const SamplePrediction& prediction, std::vector<Sampl
     for (size_t i = 0; i < samples.size(); ++i)
       samples[i].*field.*channel = fromFixed(uint16_t(values[i]));
   }
+}
+
+/// The textured samples' texture, coordinates, modulating and additive
+/// colours (a grid without textured samples carries none of them).
+void readTexturing(Reader& r, const std::vector<Predictor>& predictors,
+                   const std::vector<bool>& textured, std::vector<Sample>& samples,
+                   std::vector<int64_t>& values) {
+  const SamplePrediction texturedOnly(predictors, textured);
+  readValues(r, texturedOnly, 0, 0x7fffffff, "the texture index", values);
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (textured[i]) samples[i].texture = int32_t(values[i]);
+  for (float Sample::*coordinate : {&Sample::u, &Sample::v}) {
+    readValues(r, texturedOnly, -kMaxFixedCoordinate, kMaxFixedCoordinate, "a texture coordinate",
+               values);
+    for (size_t i = 0; i < samples.size(); ++i)
+      if (textured[i]) samples[i].*coordinate = float(values[i]) / kCoordinateScale;
+  }
+  readColors(r, texturedOnly, samples, &Sample::modulate, values);
+  readColors(r, texturedOnly, samples, &Sample::add, values);
 }
 
 }  // namespace
@@ -223,22 +242,11 @@ GridFrame decodeGrid(std::span<const uint8_t> bytes) {
   readColors(r, everyOne, g.samples, &Sample::color, values);
   std::vector<uint8_t> flags;
   r.bytes((samples + 7) / 8, flags);
-  for (size_t i = 0; i < samples; ++i) textured[i] = flags[i / 8] & (1u << (i % 8));
-  const SamplePrediction texturedOnly(predictors, textured);
-  readValues(r, texturedOnly, 0, 0x7fffffff, "the texture index", values);
-  for (size_t i = 0; i < samples; ++i)
-    if (textured[i]) g.samples[i].texture = int32_t(values[i]);
-  readValues(r, texturedOnly, -kMaxFixedCoordinate, kMaxFixedCoordinate, "a texture coordinate",
-             values);
-  for (size_t i = 0; i < samples; ++i)
-    if (textured[i]) g.samples[i].u = float(values[i]) / kCoordinateScale;
-  readValues(r, texturedOnly, -kMaxFixedCoordinate, kMaxFixedCoordinate, "a texture coordinate",
-             values);
-  for (size_t i = 0; i < samples; ++i)
-    if (textured[i]) g.samples[i].v = float(values[i]) / kCoordinateScale;
-  readColors(r, texturedOnly, g.samples, &Sample::modulate, values);
-  readColors(r, texturedOnly, g.samples, &Sample::add, values);
+  bool anyTextured = false;
+  for (size_t i = 0; i < samples; ++i) anyTextured |= textured[i] = flags[i / 8] & (1u << (i % 8));
+  if (anyTextured) readTexturing(r, predictors, textured, g.samples, values);
   r.bytes(traced, g.tracedPixels);
+
   if (r.left() != 0) throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
   if (auto error = validate(g)) throw GridCodecError("grid: " + *error);
   restoreTracedPixels(g);  // the residuals, now that the cells are known to be sound

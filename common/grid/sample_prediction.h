@@ -26,6 +26,8 @@ class SamplePrediction {
         present_(present),
         allPresent_(std::find(present.begin(), present.end(), false) == present.end()) {}
 
+  bool everyOnePresent() const { return allPresent_; }
+
   /// Calls code(i, prediction) for every present sample in order; code
   /// reads or writes values[i]. values has one entry per sample.
   template <class Code>
