@@ -243,10 +243,12 @@ GridFrame decodeGrid(std::span<const uint8_t> bytes) {
   std::vector<uint8_t> flags;
   r.bytes((samples + 7) / 8, flags);
   bool anyTextured = false;
-  for (size_t i = 0; i < samples; ++i) anyTextured |= textured[i] = flags[i / 8] & (1u << (i % 8));
+  for (size_t i = 0; i < samples; ++i) {
+    textured[i] = flags[i / 8] & (1u << (i % 8));
+    anyTextured = anyTextured || textured[i];
+  }
   if (anyTextured) readTexturing(r, predictors, textured, g.samples, values);
   r.bytes(traced, g.tracedPixels);
-
   if (r.left() != 0) throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
   if (auto error = validate(g)) throw GridCodecError("grid: " + *error);
   restoreTracedPixels(g);  // the residuals, now that the cells are known to be sound
