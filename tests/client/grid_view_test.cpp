@@ -135,7 +135,8 @@ TEST_F(GridView, EveryFillMatchesTheSoftwareReconstruction) {
                                          .seed = 8}},
       // Points of cells more than twice as wide as tall would be centred
       // below the image, which GL drops (Mesa's software rasteriser draws
-      // them anyway): they are placed to end at its edge instead.
+      // them anyway): they are placed to end at its edge instead, and must
+      // still cover their cells (squares ending a pixel short fail here).
       {"long cells at the edges", GridRecipe{.width = 320,
                                              .height = 24,
                                              .baseWidth = 4,
