@@ -100,7 +100,7 @@ void GridFrameView::renderCells() {
 void GridFrameView::draw(int fbW, int fbH) {
   if (!grid_) return;
   if (cellsDue_) renderCells();
-  ViewportRect r = letterbox(frameWidth_, frameHeight_, fbW, fbH);
+  ViewportRect r = shownRect(fbW, fbH);
   showTraced(r);
   if (gridLines_) {
     if (outlinesDue_) {

@@ -61,7 +61,7 @@ void JpegFrameView::present(const ReceivedFrame& frame, FrameCost& cost) {
 
 void JpegFrameView::draw(int fbW, int fbH) {
   if (stream_.empty()) return;
-  ViewportRect r = letterbox(stream_.width(), stream_.height(), fbW, fbH);
+  ViewportRect r = shownRect(fbW, fbH);
   if (r.width == stream_.width() && r.height == stream_.height()) return blit(r);
   glViewport(r.x, r.y, r.width, r.height);
   glUseProgram(program_.id());
