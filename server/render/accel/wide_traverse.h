@@ -103,13 +103,13 @@ bool packetInterval(const SlabPacket<N>& p, const vfloat<N>& tMin, vmask<N> acti
   const vfloat<N>* o[3] = {&p.ox, &p.oy, &p.oz};
   const vfloat<N>* inv[3] = {&p.ix, &p.iy, &p.iz};
   for (int a = 0; a < 3; ++a) {
-    f.oLo[a] = detail::laneMin(*o[a], active), f.oHi[a] = detail::laneMax(*o[a], active);
-    f.iLo[a] = detail::laneMin(*inv[a], active), f.iHi[a] = detail::laneMax(*inv[a], active);
+    f.oLo[a] = detail::laneMin<N>(*o[a], active), f.oHi[a] = detail::laneMax<N>(*o[a], active);
+    f.iLo[a] = detail::laneMin<N>(*inv[a], active), f.iHi[a] = detail::laneMax<N>(*inv[a], active);
     const bool oneSign = (f.iLo[a] > 0 && f.iHi[a] < detail::kWideMiss) ||
                          (f.iHi[a] < 0 && f.iLo[a] > -detail::kWideMiss);
     if (!oneSign || !(f.oLo[a] > -detail::kWideMiss && f.oHi[a] < detail::kWideMiss)) return false;
   }
-  f.tMin = detail::laneMin(tMin, active);
+  f.tMin = detail::laneMin<N>(tMin, active);
   f.originSpread = f.dirSpread = 0;
   for (int a = 0; a < 3; ++a) {
     f.originSpread = std::max(f.originSpread, f.oHi[a] - f.oLo[a]);
@@ -142,7 +142,7 @@ PAPRSEK_SIMD_FLATTEN void wideTraversePacket(const WideBvh& bvh, const SlabPacke
   const std::span<const WideNode> nodes = bvh.nodes();
   Entry stack[WideNode::kWidth * Bvh::kMaxDepth];
   int top = 0;
-  float far = detail::laneMax(tMax, active);
+  float far = detail::laneMax<N>(tMax, active);
   auto expand = [&](uint32_t index) {
     const WideNode& n = nodes[index];
     alignas(32) float t[WideNode::kWidth];
@@ -181,7 +181,7 @@ PAPRSEK_SIMD_FLATTEN void wideTraversePacket(const WideBvh& bvh, const SlabPacke
     }
     active = active && !leaf(bvh.order().subspan(n.child[e.slot], n.count[e.slot]), reach);
     if (stdx::none_of(active)) return;
-    far = detail::laneMax(tMax, active);
+    far = detail::laneMax<N>(tMax, active);
   }
 }
 

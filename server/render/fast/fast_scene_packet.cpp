@@ -30,7 +30,7 @@ template <int N>
 float spreadOf(const vfloat<N>& x, const vfloat<N>& y, const vfloat<N>& z, vmask<N> active) {
   float spread = 0;
   for (const vfloat<N>* c : {&x, &y, &z})
-    spread = std::max(spread, detail::laneMax(*c, active) - detail::laneMin(*c, active));
+    spread = std::max(spread, detail::laneMax<N>(*c, active) - detail::laneMin<N>(*c, active));
   return spread;
 }
 
@@ -43,7 +43,8 @@ template <int N>
 bool fromCloserEnds(const RayPacket<N>& r, vmask<N> active, RayPacket<N>& out) {
   if (!stdx::all_of(!active || r.tMax < std::numeric_limits<float>::infinity())) return false;
   out.ox = r.ox + r.dx * r.tMax, out.oy = r.oy + r.dy * r.tMax, out.oz = r.oz + r.dz * r.tMax;
-  if (spreadOf(out.ox, out.oy, out.oz, active) >= spreadOf(r.ox, r.oy, r.oz, active)) return false;
+  if (spreadOf<N>(out.ox, out.oy, out.oz, active) >= spreadOf<N>(r.ox, r.oy, r.oz, active))
+    return false;
   out.dx = -r.dx, out.dy = -r.dy, out.dz = -r.dz;
   out.tMin = 0.0f, out.tMax = r.tMax - r.tMin;
   return true;

@@ -111,7 +111,7 @@ template <int N>
 void FastScene::intersectTileList(RayPacket<N>& r, vmask<N> active, const PrimaryFrame& f,
                                   const PacketFootprint& fp, TraceCounters& c) const {
   const PrimaryTests<N> test{f, c};
-  float far = detail::laneMax(r.tMax, active);
+  float far = detail::laneMax<N>(r.tMax, active);
   for (const ScreenItem& item : f.tiles.tile(size_t(fp.tile))) {
     // Nearest first: once an object lies beyond every lane's hit, so do the rest.
     if (item.near >= far) break;
@@ -130,7 +130,7 @@ void FastScene::intersectTileList(RayPacket<N>& r, vmask<N> active, const Primar
       }
       lanes = test.bounded(part, pi, index, r, lanes);
     }
-    if (stdx::any_of(lanes)) far = detail::laneMax(r.tMax, active);
+    if (stdx::any_of(lanes)) far = detail::laneMax<N>(r.tMax, active);
   }
 }
 

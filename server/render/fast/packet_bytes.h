@@ -22,9 +22,9 @@ struct PacketBytes {
   alignas(64) int32_t r[N], g[N], b[N];
 
   explicit PacketBytes(const ColorPacket<N>& c) {
-    channelBytes(c.r).copy_to(r, stdx::element_aligned);
-    channelBytes(c.g).copy_to(g, stdx::element_aligned);
-    channelBytes(c.b).copy_to(b, stdx::element_aligned);
+    channelBytes<N>(c.r).copy_to(r, stdx::element_aligned);
+    channelBytes<N>(c.g).copy_to(g, stdx::element_aligned);
+    channelBytes<N>(c.b).copy_to(b, stdx::element_aligned);
   }
   /// Writes lane `lane`'s pixel at `p` (three bytes).
   void store(int lane, uint8_t* p) const {

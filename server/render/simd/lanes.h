@@ -1,7 +1,7 @@
 #pragma once
-// SIMD lanes written once over the lane count: fixed-size vectors of the
-// standard's data-parallel types (std::experimental::simd), which the
-// compiler maps onto AVX-512 (16 floats), AVX2 (8) or narrower registers.
+// SIMD lanes written once over the lane count: the standard's data-parallel
+// types (std::experimental::simd) on AVX-512 (16 floats), AVX2 (8) or
+// narrower registers.
 
 #include <experimental/simd>
 
@@ -24,10 +24,14 @@ namespace paprsek {
 
 namespace stdx = std::experimental;
 
+// A lane count the CPU has natively gets its native ABI, whose masks are
+// vector registers; only wider packets (16 lanes on AVX2) are fixed_size,
+// whose masks are bit sets that each blend converts back. Function
+// templates over N therefore cannot deduce N from a vfloat<N> argument.
 template <int N>
-using vfloat = stdx::fixed_size_simd<float, N>;
+using vfloat = stdx::simd<float, stdx::simd_abi::deduce_t<float, N>>;
 template <int N>
-using vint = stdx::fixed_size_simd<int32_t, N>;
+using vint = stdx::simd<int32_t, stdx::simd_abi::deduce_t<int32_t, N>>;
 template <int N>
 using vmask = typename vfloat<N>::mask_type;
 

@@ -47,7 +47,8 @@ ColorPacket<kPointLanes> PointTracer::tracePacket(const float* x, const float* y
     px[lane] = x[i], py[lane] = y[i];
     active[lane] = lane < count;
   }
-  const RayPacket<kPointLanes> rays = primaryRays(request_.camera, px, py, s.width, s.height);
+  const RayPacket<kPointLanes> rays =
+      primaryRays<kPointLanes>(request_.camera, px, py, s.width, s.height);
   aim(px, py);
   shader_.pin(nullptr);
   shader_.record(record);
@@ -76,7 +77,7 @@ size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, 
       vfloat<N> px(float(bx) + 0.5f), py(float(by) + 0.5f);  // idle lanes repeat the first ray
       where(pin.lanes, px) = laneX + (float(bx) + 0.5f);
       where(pin.lanes, py) = laneY + (float(by) + 0.5f);
-      const RayPacket<N> rays = primaryRays(request_.camera, px, py, s.width, s.height);
+      const RayPacket<N> rays = primaryRays<N>(request_.camera, px, py, s.width, s.height);
       aim(px, py);
       shader_.pin(&pin);
       const ColorPacket<N> c = shader_.trace(rays, pin.lanes, 0, RayKind::Primary);

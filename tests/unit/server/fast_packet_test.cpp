@@ -92,7 +92,7 @@ void checkShadowsToALight(const char* name) {
     for (int lane = 0; lane < N; ++lane)
       primary.set(lane, camera->ray(bx + float(lane % 4), by + float(lane / 4), 320, 240));
     fast.intersect(primary, vmask<N>(true), c);
-    const vmask<N> hit = primary.prim != kNoPrimitive;
+    const vmask<N> hit = toFloatMask<N>(primary.prim != kNoPrimitive);
     for (int lane = 0; lane < N; ++lane) {
       const Ray r = primary.ray(lane);
       const Vec3 from = r.origin + r.dir * (hit[lane] ? primary.tMax[lane] * 0.999f : 1.0f);
