@@ -3,6 +3,7 @@
 
 #include "render/accel/bvh_traverse.h"
 #include "render/accel/kdtree_traverse.h"
+#include "render/accel/wide_traverse_ray.h"
 #include "render/fast/fast_scene_impl.h"
 #include "render/fast/kernels.h"
 
@@ -14,7 +15,9 @@ using fast::Primitive;
 
 template <class LeafFn>
 void traverse(const Part& part, const Ray& ray, float tMin, float& tMax, LeafFn&& leaf) {
-  if (part.accel == AccelKind::Bvh)
+  if (part.accel == AccelKind::Bvh && !part.wide.empty())
+    wideTraverseRay(part.wide, ray, tMin, tMax, leaf);
+  else if (part.accel == AccelKind::Bvh)
     bvhTraverse(part.bvh, ray, tMin, tMax, leaf);
   else
     kdTraverse(part.kd, ray, tMin, tMax, leaf);

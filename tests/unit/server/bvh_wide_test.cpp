@@ -1,5 +1,5 @@
 // The wide BVH against the binary one it collapses, and its interval
-// packet walk against brute force on random spheres.
+// packet walk and single-ray walk against brute force on random spheres.
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 
 #include "render/accel/wide_bvh.h"
 #include "render/accel/wide_traverse.h"
+#include "render/accel/wide_traverse_ray.h"
 #include "render/fast/ray_packet.h"
 
 namespace paprsek {
@@ -212,6 +213,80 @@ TEST(WidePacketWalk, AnyHitLanesRetire) {
   wideTraversePacket(wide, p, f, r.tMin, r.tMax, all,
                      [&](std::span<const uint32_t>, vmask<kLanes>) { return ++calls, all; });
   EXPECT_EQ(calls, 1);
+}
+
+}  // namespace
+}  // namespace paprsek
+
+namespace paprsek {
+namespace {
+
+/// The single-ray walk's nearest hit and the leaves it visited.
+float walkRay(const Spheres& s, const WideBvh& wide, const Ray& ray, int& leaves) {
+  float tMax = kInf;
+  wideTraverseRay(wide, ray, 0, tMax, [&](std::span<const uint32_t> prims, float& limit) {
+    ++leaves;
+    for (uint32_t i : prims)
+      limit = std::min(limit, sphereT(s.centers[i], s.radii[i], ray, 0, limit));
+    return false;
+  });
+  return tMax;
+}
+
+TEST(WideRayWalk, MatchesBruteForceInEveryDirection) {
+  Spheres s = randomSpheres(4000, 5);
+  WideBvh wide = WideBvh::collapse(Bvh::build(s.boxes));
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<float> u(-1, 1);
+  int rays = 0, hits = 0, mismatches = 0, leaves = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Vec3 origin{u(rng) * 12, u(rng) * 12, u(rng) * 12};
+    Vec3 dir{u(rng), u(rng), u(rng)};
+    // Rays parallel to one or two axes, with +0 or -0 there: their
+    // reciprocals are +-inf, and 0 * inf must not lose a box.
+    if (i % 7 == 0) dir.x = i % 2 ? 0.0f : -0.0f;
+    if (i % 11 == 0) dir.y = i % 3 ? 0.0f : -0.0f;
+    if (dir.x == 0 && dir.y == 0 && dir.z == 0) dir.z = 1;
+    const Ray ray{origin, normalize(dir)};
+    const float expected = bruteForce(s, ray);
+    ++rays, hits += expected < kInf;
+    mismatches += !(walkRay(s, wide, ray, leaves) == expected);
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << rays << " rays";
+  EXPECT_GT(hits, rays / 4);
+  EXPECT_LT(leaves, rays * int(s.boxes.size()) / 50);
+}
+
+TEST(WideRayWalk, ARayInTheFaceOfABoxReachesIt) {
+  // Along the scene's lowest face in z (the slab tested last): z - lo.z is
+  // 0 and 1 / dir.z infinite for every box on that face, whose slab test
+  // then meets 0 * inf.
+  Spheres s = randomSpheres(500, 8);
+  WideBvh wide = WideBvh::collapse(Bvh::build(s.boxes));
+  size_t low = 0;
+  for (size_t i = 0; i < s.boxes.size(); ++i)
+    if (s.boxes[i].lo.z < s.boxes[low].lo.z) low = i;
+  const Ray ray{{-50, s.centers[low].y, s.boxes[low].lo.z}, {1, 0, 0}};
+  bool reached = false;
+  float tMax = kInf;
+  wideTraverseRay(wide, ray, 0, tMax, [&](std::span<const uint32_t> prims, float&) {
+    reached |= std::find(prims.begin(), prims.end(), uint32_t(low)) != prims.end();
+    return false;
+  });
+  EXPECT_TRUE(reached);
+}
+
+TEST(WideRayWalk, StopsWhenTheLeafSaysSo) {
+  Spheres s = randomSpheres(500, 7);
+  WideBvh wide = WideBvh::collapse(Bvh::build(s.boxes));
+  const Ray ray{{-20, 0, 0}, {1, 0, 0}};
+  int leaves = 0;
+  float tMax = kInf;
+  wideTraverseRay(wide, ray, 0, tMax, [&](std::span<const uint32_t>, float&) {
+    ++leaves;
+    return true;
+  });
+  EXPECT_EQ(leaves, 1);
 }
 
 }  // namespace
