@@ -42,8 +42,9 @@ add_executable(paprsek_integration_tests
   integration/scene_assets_test.cpp
   integration/settings_test.cpp
   integration/shutdown_and_probe_test.cpp
+  integration/stream_state_test.cpp
   integration/wire_convert_test.cpp)
-# paprsek_net for wire_convert_test, the one test of server code in-process.
+# paprsek_net for wire_convert_test and stream_state_test, server code in-process.
 target_link_libraries(paprsek_integration_tests PRIVATE paprsek_probe paprsek_net
   GTest::gtest_main)
 target_compile_definitions(paprsek_integration_tests PRIVATE

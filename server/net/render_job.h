@@ -42,8 +42,11 @@ class StreamClient {
  public:
   virtual ~StreamClient() = default;
   /// The frame to render now, if any. Otherwise lowers `wakeAt` to when one
-  /// may become due without any message (refinement after stillness).
-  virtual std::optional<RenderJob> takeJob(Clock::time_point now, Clock::time_point& wakeAt) = 0;
+  /// may become due without any message (refinement after stillness). The
+  /// time is read under the client's own lock: jobs that scheduler threads
+  /// take one after another get increasing animation times, however long a
+  /// thread waited before asking.
+  virtual std::optional<RenderJob> takeJob(Clock::time_point& wakeAt) = 0;
   /// After rendering: false drops the frame (cancelled or stale), returning
   /// its credit and buffer.
   virtual bool rendered(RenderJob& job) = 0;

@@ -58,10 +58,9 @@ std::shared_ptr<StreamClient> Scheduler::pick(std::optional<RenderJob>& job,
     start = clients.empty() ? 0 : next_ % clients.size();
   }
   // Asked without the scheduler's lock: clients take their own.
-  auto now = Clock::now();
   for (size_t i = 0; i < clients.size(); ++i) {
     size_t index = (start + i) % clients.size();
-    job = clients[index]->takeJob(now, wakeAt);
+    job = clients[index]->takeJob(wakeAt);
     if (!job) continue;
     std::lock_guard lock(mutex_);
     next_ = index + 1;

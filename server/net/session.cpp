@@ -196,8 +196,8 @@ asio::awaitable<void> Session::drain() {
 
 // ---- StreamClient
 
-std::optional<RenderJob> Session::takeJob(Clock::time_point now, Clock::time_point& wakeAt) {
-  return stream_.takeJob(now, wakeAt);
+std::optional<RenderJob> Session::takeJob(Clock::time_point& wakeAt) {
+  return stream_.takeJob(wakeAt);
 }
 
 bool Session::rendered(RenderJob& job) { return stream_.rendered(job); }

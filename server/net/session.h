@@ -30,7 +30,7 @@ class Session final : public StreamClient, public std::enable_shared_from_this<S
   void shutdown();
 
   // StreamClient: called on the scheduler's and encoder's threads.
-  std::optional<RenderJob> takeJob(Clock::time_point now, Clock::time_point& wakeAt) override;
+  std::optional<RenderJob> takeJob(Clock::time_point& wakeAt) override;
   bool rendered(RenderJob& job) override;
   void encoded(RenderJob& job, std::span<const uint8_t> encoded, double encodeMs) override;
   void failed(RenderJob& job, bool duringRender, proto::ErrorCode code,

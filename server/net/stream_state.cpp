@@ -92,8 +92,12 @@ std::optional<FrameKind> StreamState::dueKind(Clock::time_point now,
   return nextRefinement(refinedTo_);
 }
 
-std::optional<RenderJob> StreamState::takeJob(Clock::time_point now, Clock::time_point& wakeAt) {
+std::optional<RenderJob> StreamState::takeJob(Clock::time_point& wakeAt) {
   std::lock_guard lock(mutex_);
+  // Read under the lock: a time read before it could be older than that
+  // of a job another scheduler thread took meanwhile (the animation would
+  // step back).
+  const Clock::time_point now = Clock::now();
   if (closed_ || !camera_ || rendering_ || credits_ == 0) return std::nullopt;
   auto free = std::find(busy_.begin(), busy_.end(), false);
   if (free == busy_.end()) return std::nullopt;
@@ -187,6 +191,15 @@ std::optional<FinishedFrame> StreamState::finishFrame(RenderJob& job,
   std::lock_guard lock(mutex_);
   busy_[size_t(job.bufferIndex)] = false;
   if (closed_) return std::nullopt;
+  if (job.info.number < newestSent_) {
+    // Overtaken: two scheduler threads handed their frames to the encoder
+    // in the other order. Sent now, it would take the picture (and the
+    // animation) back a frame.
+    ++credits_;
+    ++dropped_;
+    return std::nullopt;
+  }
+  newestSent_ = job.info.number;
   if (assets && assetsSent_ != job.info.sceneIndex) {
     assetsSent_ = job.info.sceneIndex;
     if (!assets->empty()) out.assets = std::move(assets);

@@ -45,11 +45,12 @@ class StreamState {
   void close();
 
   // ---- the scheduler's and encoder's side
-  std::optional<RenderJob> takeJob(Clock::time_point now, Clock::time_point& wakeAt);
+  std::optional<RenderJob> takeJob(Clock::time_point& wakeAt);
   bool rendered(RenderJob& job);
-  /// The messages for an encoded job (nothing once closed): the Frame (or
-  /// GridFrame, with the scene's assets first when this session has not
-  /// had them since it chose the scene) and Stats. Frees the job's buffer.
+  /// The messages for an encoded job (nothing once closed, or when a newer
+  /// frame has gone out): the Frame (or GridFrame, with the scene's assets
+  /// first when this session has not had them since it chose the scene)
+  /// and Stats. Frees the job's buffer.
   std::optional<FinishedFrame> finishFrame(RenderJob& job, std::span<const uint8_t> encoded,
                                            double encodeMs);
   /// Rendering (duringRender) or encoding failed: the job's buffer and
@@ -96,6 +97,7 @@ class StreamState {
   int credits_ = proto::kFramesInFlight;
   std::vector<uint32_t> unacked_;
   uint32_t nextFrame_ = 1;
+  uint32_t newestSent_ = 0;  // frames go out in increasing numbers
   uint64_t dropped_ = 0;
   // The scene whose assets this session has sent since it chose the scene.
   std::optional<size_t> assetsSent_;

@@ -35,12 +35,14 @@ TEST(Animation, RunningClockKeepsFramesComing) {
   client.sendSettings(settings);
   client.sendCamera(sceneCamera(client, 1));
   double last = 0;
+  uint32_t lastNumber = 0;
   for (int i = 0; i < 5; ++i) {
     auto f = client.nextFrame(Millis(5000));
     ASSERT_TRUE(f);
     EXPECT_GE(f->info.animationTime, 10.0);
-    EXPECT_GT(f->info.animationTime, last);
+    EXPECT_GT(f->info.animationTime, last) << "frame " << f->info.number << " after " << lastNumber;
     last = f->info.animationTime;
+    lastNumber = f->info.number;
   }
   uint32_t seq = client.sendSettings({{SettingKey::AnimationPaused, true}});
   auto paused = frameForSettings(client, seq);
