@@ -1,6 +1,8 @@
 #pragma once
-// BVH traversal, front to back, for one ray and for SIMD ray packets. The
-// caller's leaf function tests the primitives and narrows tMax.
+// BVH traversal of SIMD ray packets, and the slab form of rays and packets
+// that the walks share (single rays walk the wide BVH,
+// wide_traverse_ray.h). The caller's leaf function tests the primitives and
+// narrows tMax.
 
 #include <span>
 
@@ -9,70 +11,13 @@
 
 namespace paprsek {
 
-/// A ray prepared for slab tests: reciprocal direction and its signs.
+/// A ray prepared for slab tests: its reciprocal direction.
 struct SlabRay {
   Vec3 origin, invDir;
-  std::array<bool, 3> negative;
 
   explicit SlabRay(const Ray& r)
-      : origin(r.origin),
-        invDir{1.0f / r.dir.x, 1.0f / r.dir.y, 1.0f / r.dir.z},
-        negative{r.dir.x < 0, r.dir.y < 0, r.dir.z < 0} {}
+      : origin(r.origin), invDir{1.0f / r.dir.x, 1.0f / r.dir.y, 1.0f / r.dir.z} {}
 };
-
-/// Entry distance of the ray into the node's box within (tMin, tMax), or
-/// +infinity when it misses. NaNs (0 * inf) compare false and are ignored.
-inline float slabEntry(const BvhNode& n, const SlabRay& r, float tMin, float tMax) {
-  float t0x = (n.lo.x - r.origin.x) * r.invDir.x, t1x = (n.hi.x - r.origin.x) * r.invDir.x;
-  float t0y = (n.lo.y - r.origin.y) * r.invDir.y, t1y = (n.hi.y - r.origin.y) * r.invDir.y;
-  float t0z = (n.lo.z - r.origin.z) * r.invDir.z, t1z = (n.hi.z - r.origin.z) * r.invDir.z;
-  float enter = std::max(std::max(std::min(t0x, t1x), std::min(t0y, t1y)),
-                         std::max(std::min(t0z, t1z), tMin));
-  float exit = std::min(std::min(std::max(t0x, t1x), std::max(t0y, t1y)),
-                        std::min(std::max(t0z, t1z), tMax));
-  return enter <= exit ? enter : std::numeric_limits<float>::infinity();
-}
-
-/// Visits the leaves the ray reaches, nearer child first. leaf(slots,
-/// tMax) tests the primitives of bvh.order()[slots], may lower tMax and
-/// returns true to stop (any-hit queries).
-template <class LeafFn>
-void bvhTraverse(const Bvh& bvh, const Ray& ray, float tMin, float& tMax, LeafFn&& leaf) {
-  if (bvh.empty()) return;
-  const SlabRay r(ray);
-  const std::span<const BvhNode> nodes = bvh.nodes();
-  uint32_t stack[Bvh::kMaxDepth];
-  int top = 0;
-  uint32_t current = 0;
-  if (slabEntry(nodes[0], r, tMin, tMax) == std::numeric_limits<float>::infinity()) return;
-  for (;;) {
-    const BvhNode& n = nodes[current];
-    if (n.isLeaf()) {
-      if (leaf(bvh.order().subspan(n.offset, n.count), tMax)) return;
-    } else {
-      uint32_t nearChild = n.offset + (r.negative[n.axis] ? 1 : 0);
-      uint32_t farChild = n.offset + (r.negative[n.axis] ? 0 : 1);
-      float tNear = slabEntry(nodes[nearChild], r, tMin, tMax);
-      float tFar = slabEntry(nodes[farChild], r, tMin, tMax);
-      constexpr float kMiss = std::numeric_limits<float>::infinity();
-      if (tNear != kMiss) {
-        if (tFar != kMiss) stack[top++] = farChild;
-        current = nearChild;
-        continue;
-      }
-      if (tFar != kMiss) {
-        current = farChild;
-        continue;
-      }
-    }
-    // Pop, skipping nodes that a hit found meanwhile has put out of reach.
-    for (;;) {
-      if (top == 0) return;
-      current = stack[--top];
-      if (slabEntry(nodes[current], r, tMin, tMax) != std::numeric_limits<float>::infinity()) break;
-    }
-  }
-}
 
 /// A packet prepared for slab tests.
 template <int N>

@@ -1,8 +1,8 @@
 #pragma once
 // One ray through the wide BVH: the eight child boxes of a node in one SIMD
-// slab test, the children entered nearest first. Incoherent single rays
-// walk about half as many levels as in the binary BVH and test their boxes
-// eight at a time instead of two.
+// slab test, the children entered nearest first (the binary BVH's walk
+// took two scalar slab tests per level, over about three times as many
+// levels).
 
 #include <bit>
 #include <cmath>

@@ -1,7 +1,6 @@
 // FastScene's single-ray queries: planes and infinite solids first (they
 // often bound the search), then the acceleration structures.
 
-#include "render/accel/bvh_traverse.h"
 #include "render/accel/kdtree_traverse.h"
 #include "render/accel/wide_traverse_ray.h"
 #include "render/fast/fast_scene_impl.h"
@@ -15,10 +14,8 @@ using fast::Primitive;
 
 template <class LeafFn>
 void traverse(const Part& part, const Ray& ray, float tMin, float& tMax, LeafFn&& leaf) {
-  if (part.accel == AccelKind::Bvh && !part.wide.empty())
+  if (part.accel == AccelKind::Bvh)
     wideTraverseRay(part.wide, ray, tMin, tMax, leaf);
-  else if (part.accel == AccelKind::Bvh)
-    bvhTraverse(part.bvh, ray, tMin, tMax, leaf);
   else
     kdTraverse(part.kd, ray, tMin, tMax, leaf);
 }
