@@ -93,6 +93,21 @@ PAPRSEK_SIMD_INLINE unsigned enteredSlots(const float* t) {
   return bits;
 }
 
+/// A child waiting on a wide walk's stack: its node, its slot there and
+/// where the ray or packet enters it.
+struct WideEntry {
+  uint32_t node, slot;
+  float tNear;
+};
+
+/// Pushes `e` among the entries pushed since `first`, by decreasing entry:
+/// the nearest child of a node ends on top.
+PAPRSEK_SIMD_INLINE void pushByEntry(WideEntry* stack, int first, int& top, WideEntry e) {
+  int at = top++;
+  while (at > first && stack[at - 1].tNear < e.tNear) stack[at] = stack[at - 1], --at;
+  stack[at] = e;
+}
+
 }  // namespace detail
 
 /// The interval of the active lanes of `p`; false when their directions
@@ -135,12 +150,8 @@ PAPRSEK_SIMD_FLATTEN void wideTraversePacket(const WideBvh& bvh, const SlabPacke
                                              const vfloat<N>& tMax, vmask<N> active, LeafFn&& leaf,
                                              PrefetchFn&& prefetchLeaf = {}) {
   if (bvh.empty() || stdx::none_of(active)) return;
-  struct Entry {
-    uint32_t node, slot;
-    float tNear;
-  };
   const std::span<const WideNode> nodes = bvh.nodes();
-  Entry stack[WideNode::kWidth * Bvh::kMaxDepth];
+  detail::WideEntry stack[WideNode::kWidth * Bvh::kMaxDepth];
   int top = 0;
   float far = detail::laneMax<N>(tMax, active);
   auto expand = [&](uint32_t index) {
@@ -156,15 +167,12 @@ PAPRSEK_SIMD_FLATTEN void wideTraversePacket(const WideBvh& bvh, const SlabPacke
         detail::prefetchNode(nodes[n.child[k]]);
       else
         prefetchLeaf(n.child[k], n.count[k]);
-      // Insertion by decreasing entry: the nearest child ends on top.
-      int at = top++;
-      while (at > first && stack[at - 1].tNear < t[k]) stack[at] = stack[at - 1], --at;
-      stack[at] = {index, k, t[k]};
+      detail::pushByEntry(stack, first, top, {index, k, t[k]});
     }
   };
   expand(0);
   while (top > 0) {
-    const Entry e = stack[--top];
+    const detail::WideEntry e = stack[--top];
     if (e.tNear > far) continue;
     const WideNode& n = nodes[e.node];
     const bool inner = n.count[e.slot] == 0;

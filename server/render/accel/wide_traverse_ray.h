@@ -1,8 +1,6 @@
 #pragma once
 // One ray through the wide BVH: the eight child boxes of a node in one SIMD
-// slab test, the children entered nearest first (the binary BVH's walk
-// took two scalar slab tests per level, over about three times as many
-// levels).
+// slab test, the children entered nearest first.
 
 #include <bit>
 #include <cmath>
@@ -48,13 +46,9 @@ template <class LeafFn>
 PAPRSEK_SIMD_FLATTEN void wideTraverseRay(const WideBvh& bvh, const Ray& ray, float tMin,
                                           float& tMax, LeafFn&& leaf) {
   if (bvh.empty()) return;
-  struct Entry {
-    uint32_t node, slot;
-    float tNear;
-  };
   const SlabRay r(ray);
   const std::span<const WideNode> nodes = bvh.nodes();
-  Entry stack[WideNode::kWidth * Bvh::kMaxDepth];
+  detail::WideEntry stack[WideNode::kWidth * Bvh::kMaxDepth];
   int top = 0;
   auto expand = [&](uint32_t index) {
     const WideNode& n = nodes[index];
@@ -62,16 +56,13 @@ PAPRSEK_SIMD_FLATTEN void wideTraverseRay(const WideBvh& bvh, const Ray& ray, fl
     detail::rayChildEntries(n, r, tMin, tMax).copy_to(t, stdx::element_aligned);
     const int first = top;
     for (unsigned entered = detail::enteredSlots(t); entered != 0; entered &= entered - 1) {
-      const int k = std::countr_zero(entered);
-      // Insertion by decreasing entry: the nearest child ends on top.
-      int at = top++;
-      while (at > first && stack[at - 1].tNear < t[k]) stack[at] = stack[at - 1], --at;
-      stack[at] = {index, uint32_t(k), t[k]};
+      const uint32_t k = uint32_t(std::countr_zero(entered));
+      detail::pushByEntry(stack, first, top, {index, k, t[k]});
     }
   };
   expand(0);
   while (top > 0) {
-    const Entry e = stack[--top];
+    const detail::WideEntry e = stack[--top];
     if (e.tNear > tMax) continue;
     const WideNode& n = nodes[e.node];
     if (n.count[e.slot] == 0) {
