@@ -166,9 +166,7 @@ bool StreamState::rendered(RenderJob& job) {
   bool stale = closed_ || job.stats.cancelled || job.configVersion != configVersion_ ||
                (job.info.kind != FrameKind::Draft && job.changeVersion != changeVersion_);
   if (stale) {
-    busy_[size_t(job.bufferIndex)] = false;
-    ++credits_;
-    ++dropped_;
+    drop(job);
     return false;
   }
   job.info.renderMs = float(job.stats.totalMs);
@@ -189,16 +187,15 @@ std::optional<FinishedFrame> StreamState::finishFrame(RenderJob& job,
   out.frame =
       job.grid ? proto::encodeGridFrame(job.info, encoded) : proto::encodeFrame(job.info, encoded);
   std::lock_guard lock(mutex_);
-  busy_[size_t(job.bufferIndex)] = false;
-  if (closed_) return std::nullopt;
   if (job.info.number < newestSent_) {
     // Overtaken: two scheduler threads handed their frames to the encoder
     // in the other order. Sent now, it would take the picture (and the
     // animation) back a frame.
-    ++credits_;
-    ++dropped_;
+    drop(job);
     return std::nullopt;
   }
+  busy_[size_t(job.bufferIndex)] = false;
+  if (closed_) return std::nullopt;
   newestSent_ = job.info.number;
   if (assets && assetsSent_ != job.info.sceneIndex) {
     assetsSent_ = job.info.sceneIndex;
@@ -212,6 +209,10 @@ std::optional<FinishedFrame> StreamState::finishFrame(RenderJob& job,
 void StreamState::abandon(const RenderJob& job, bool duringRender) {
   std::lock_guard lock(mutex_);
   if (duringRender) rendering_ = false;
+  drop(job);
+}
+
+void StreamState::drop(const RenderJob& job) {
   busy_[size_t(job.bufferIndex)] = false;
   ++credits_;
   ++dropped_;

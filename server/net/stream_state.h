@@ -59,6 +59,8 @@ class StreamState {
 
  private:
   void changed(Clock::time_point now, bool config);
+  /// A job's frame will not be sent: its buffer and credit come back.
+  void drop(const RenderJob& job);
   bool animating() const;
   std::optional<proto::FrameKind> dueKind(Clock::time_point now, Clock::time_point& wakeAt) const;
   RenderJob makeJob(proto::FrameKind kind, int buffer, Clock::time_point now);
