@@ -32,6 +32,11 @@ Window::Window(int width, int height, bool fullscreen, bool vsync, const std::st
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_FALSE);
+  // Nothing here tests depth or stencil. Without those buffers Mesa's
+  // llvmpipe also draws a textured rectangle on its fast linear path: a
+  // letterboxed JPEG frame then costs a fraction of its per-fragment path.
+  glfwWindowHint(GLFW_DEPTH_BITS, 0);
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
   GLFWmonitor* monitor = fullscreen ? glfwGetPrimaryMonitor() : nullptr;
   window_ = glfwCreateWindow(width, height, title.c_str(), monitor, nullptr);
   if (!window_) {
