@@ -294,11 +294,10 @@ struct Subsampler::Frame {
     };
     const RenderSettings& s = settings();
     if constexpr (kPackets) {
-      // An exact-fill edge whose corners saw the same objects (a shadow
-      // edge) is pinned too, with shadow rays for the lights they disagree on.
+      // An edge whose corners saw the same objects (a shadow edge) is
+      // pinned too, with shadow rays for the lights they disagree on only.
       std::array<uint32_t, kMaxPathNodes> known;
-      if (self.leafEdge_[cellIndex] && settings().subsample.fill == UniformFill::Exact &&
-          settings().samplesPerAxis == 1 && sameObjects(cell, known)) {
+      if (self.leafEdge_[cellIndex] && settings().samplesPerAxis == 1 && sameObjects(cell, known)) {
         self.leafEdge_[cellIndex] = 2;
         strays +=
             tracer->tracePinned(self.paths_[cell.corners[grid::kTopLeft]], box.columns.begin,

@@ -129,6 +129,33 @@ TEST(Subsample, ShadowEdgesOfTwoColouredLightsSplit) {
             30);
 }
 
+TEST(Subsample, ShadowEdgeCellsTraceOnlyTheLightsTheirCornersDisagreeOn) {
+  // A ball out of view shades the floor from one light; the other light
+  // reaches the whole floor. Every edge cell is a shadow edge: its corners
+  // saw the floor and the sun, and disagree on the lamp.
+  auto scene = floorScene({{"sun", {0, 50, 0}, {0.6f, 0.6f, 0.6f}, 1, {}},
+                           {"lamp", {14, 6, 0}, {1, 0.8f, 0.5f}, 1, {}}},
+                          false);
+  scene->objects.push_back({"ball", std::make_shared<Sphere>(Vec3{7, 3, 0}, 1.5f, 1), {}});
+  const FrameRequest r = request(true, 1);
+  Rendered g = render(scene, r);
+  ASSERT_GT(sub(g).edgeCells, 10u);
+  // Two shadow rays per sample, one per edge pixel (the lamp's).
+  EXPECT_LE(g.stats.counters.shadowRays, 2 * sub(g).samples + sub(g).pixelsTraced);
+  // Those pixels are still full quality's.
+  const Image8 full = render(scene, request(false)).out.image;
+  size_t traced = 0, equal = 0;
+  for (const grid::Cell& c : g.out.grid.cells) {
+    if (c.fill != grid::CellFill::Traced) continue;
+    const grid::CellBox b = grid::cellBox(g.out.grid, c);
+    for (int y = b.rows.begin; y < b.rows.end; ++y)
+      for (int x = b.columns.begin; x < b.columns.end; ++x, ++traced)
+        equal += std::memcmp(g.out.image.at(x, y), full.at(x, y), 3) == 0;
+  }
+  EXPECT_EQ(traced, sub(g).pixelsTraced);
+  EXPECT_GE(double(equal), 0.999 * double(traced));
+}
+
 TEST(Subsample, ReflectionBoundarySplits) {
   auto mirror = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}}, true, 0.6f);
   auto matteFloor = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}}, true, 0);
