@@ -118,8 +118,10 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
     for (uint32_t i = 0; i < part.unbounded.size(); ++i) {
       const fast::Primitive& p = part.unbounded[i];
       vmask<N> lanes = active;
-      if (hints.light && p.kind == fast::Kind::Plane)
+      if (hints.light && p.kind == fast::Kind::Plane) {
         lanes = lanes && acrossPlane(r, p, *hints.light);
+        if (stdx::none_of(lanes)) continue;  // the usual case: a room's walls
+      }
       test(p, fast::primitiveId(pi, true, i), lanes);
       if (done(active)) return blocked;
     }
