@@ -90,20 +90,22 @@ bool FastScene::intersectAlone(RayPacket<N>& r, vmask<N> active, int32_t prim,
 }
 
 template <int N>
-vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,
+vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounters& c,
                              ShadowHints hints) const {
   int32_t* blocker = hints.blocker;
   const bool pre = impl_->options.precompute;
   vmask<N> blocked(false);
   if (stdx::none_of(active)) return blocked;
-  RayPacket<N> r = packet;  // hits shorten its tMax; the caller's stays as given
+  // Any hit blocks: the tests neither shorten nor record, so the packet
+  // is tested as given.
+  vfloat<N> t(0.0f), u(0.0f), v(0.0f);
   auto record = [&](vmask<N> h, int32_t id) {
     if (stdx::none_of(h)) return;
     blocked = blocked || h;
     if (blocker) *blocker = id;
   };
   auto test = [&](const fast::Primitive& p, int32_t id, vmask<N> lanes) {
-    record(fast::testPacket(p, pre, id, r, lanes && !blocked, c), id);
+    record(fast::primitiveTest(p, pre, r, lanes && !blocked, c, t, u, v), id);
   };
   auto done = [&](vmask<N> lanes) { return stdx::all_of(blocked || !lanes); };
   // Shadow cache (thesis 3.1.5): the last occluder first; neighbouring
@@ -137,15 +139,15 @@ vmask<N> FastScene::occluded(const RayPacket<N>& packet, vmask<N> active, TraceC
       continue;
     }
     if (!fromEnds && !part.testWhole) fromEnds = fromCloserEnds(r, open, reversed);
-    RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
+    const RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
     forEachLeaf(part, walked, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) {
         const int32_t id = fast::primitiveId(pi, false, index);
         const vmask<N> lanes = reach && !blocked;
         if (part.packed[index].kind != fast::PackedPrimitive::Other)
-          record(fast::testPacked(part.packed[index], pre, id, walked, lanes, c), id);
+          record(fast::packedTest(part.packed[index], pre, walked, lanes, c, t, u, v), id);
         else
-          record(fast::testPacket(part.bounded[index], pre, id, walked, lanes, c), id);
+          record(fast::primitiveTest(part.bounded[index], pre, walked, lanes, c, t, u, v), id);
         if (done(reach)) break;
       }
       return blocked;

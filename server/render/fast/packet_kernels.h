@@ -119,22 +119,30 @@ PAPRSEK_SIMD_INLINE vmask<N> packedHits(const PackedPrimitive& p, bool pre, cons
              : triangleHits(r, p.a, p.e1, p.e2, t, u, v);
 }
 
+/// The lanes of `active` that hit a packed sphere or triangle, with their
+/// t (and u, v); the packet is left as it is.
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> packedTest(const PackedPrimitive& p, bool pre, const RayPacket<N>& r,
+                                        vmask<N> active, TraceCounters& c, vfloat<N>& t,
+                                        vfloat<N>& u, vfloat<N>& v) {
+  c.intersectionTests += uint64_t(stdx::popcount(active));
+  return active && packedHits(p, pre, r, t, u, v);
+}
+
 /// testPacket for a packed sphere or triangle.
 template <int N>
 PAPRSEK_SIMD_FLATTEN vmask<N> testPacked(const PackedPrimitive& p, bool pre, int32_t id,
                                          RayPacket<N>& r, vmask<N> active, TraceCounters& c) {
   vfloat<N> t(0.0f), u(0.0f), v(0.0f);
-  const vmask<N> hit = active && packedHits(p, pre, r, t, u, v);
-  c.intersectionTests += uint64_t(stdx::popcount(active));
-  return commit(r, hit, id, t, u, v);
+  return commit(r, packedTest(p, pre, r, active, c, t, u, v), id, t, u, v);
 }
 
-/// Tests one primitive against the active lanes, keeping nearer hits;
-/// returns the lanes whose hit it became. `pre` as for packedHits.
+/// The lanes of `active` that hit the primitive, with their t (and u, v);
+/// the packet is left as it is. `pre` as for packedHits.
 template <int N>
-PAPRSEK_SIMD_FLATTEN vmask<N> testPacket(const Primitive& p, bool pre, int32_t id, RayPacket<N>& r,
-                                         vmask<N> active, TraceCounters& c) {
-  vfloat<N> t(0.0f), u(0.0f), v(0.0f);
+PAPRSEK_SIMD_INLINE vmask<N> primitiveTest(const Primitive& p, bool pre, const RayPacket<N>& r,
+                                           vmask<N> active, TraceCounters& c, vfloat<N>& t,
+                                           vfloat<N>& u, vfloat<N>& v) {
   vmask<N> hit;
   switch (p.kind) {
     case Kind::Sphere:
@@ -147,7 +155,7 @@ PAPRSEK_SIMD_FLATTEN vmask<N> testPacket(const Primitive& p, bool pre, int32_t i
     case Kind::MeshTriangle:
       hit = active && triangleHits(r, p.a, p.b, p.c, t, u, v);
       break;
-    case Kind::Generic: {
+    case Kind::Generic:  // the shape counts its own tests
       hit = vmask<N>(false);
       for (int lane = 0; lane < N; ++lane) {
         if (!active[lane]) continue;
@@ -156,11 +164,19 @@ PAPRSEK_SIMD_FLATTEN vmask<N> testPacket(const Primitive& p, bool pre, int32_t i
           t[lane] = h->t;
         }
       }
-      return commit(r, hit, id, t, u, v);
-    }
+      return hit;
   }
   c.intersectionTests += uint64_t(stdx::popcount(active));
-  return commit(r, hit, id, t, u, v);
+  return hit;
+}
+
+/// Tests one primitive against the active lanes, keeping nearer hits;
+/// returns the lanes whose hit it became. `pre` as for packedHits.
+template <int N>
+PAPRSEK_SIMD_FLATTEN vmask<N> testPacket(const Primitive& p, bool pre, int32_t id, RayPacket<N>& r,
+                                         vmask<N> active, TraceCounters& c) {
+  vfloat<N> t(0.0f), u(0.0f), v(0.0f);
+  return commit(r, primitiveTest(p, pre, r, active, c, t, u, v), id, t, u, v);
 }
 
 }  // namespace paprsek::fast

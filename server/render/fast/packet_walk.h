@@ -44,7 +44,7 @@ struct PrefetchSlots {
 /// binary one. The KD-tree has no packet walk: its lanes go one by one.
 /// `prefetch(first, count)` is called for each leaf the walk pushes.
 template <int N, class LeafFn, class PrefetchFn>
-void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf,
+void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafFn&& leaf,
                  PrefetchFn&& prefetch) {
   if (part.testWhole) {
     if (!part.bounded.empty()) leaf(std::span(kFirstIndices.data(), part.bounded.size()), active);
@@ -60,7 +60,7 @@ void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& le
 
 /// forEachLeaf prefetching the packed primitives of the leaves it pushes.
 template <int N, class LeafFn>
-void forEachLeaf(const Part& part, RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
+void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
   forEachLeaf(part, r, active, std::forward<LeafFn>(leaf),
               PrefetchSlots<PackedPrimitive>{part.packed.data()});
 }
