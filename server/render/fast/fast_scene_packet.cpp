@@ -50,6 +50,16 @@ bool fromCloserEnds(const RayPacket<N>& r, vmask<N> active, RayPacket<N>& out) {
   return true;
 }
 
+/// The lanes of `lanes` that hit the primitive in leaf slot `index` of
+/// `part`, with their t (and u, v); the packet is left as it is.
+template <int N>
+vmask<N> slotTest(const Part& part, uint32_t index, bool pre, const RayPacket<N>& r, vmask<N> lanes,
+                  TraceCounters& c, vfloat<N>& t, vfloat<N>& u, vfloat<N>& v) {
+  if (part.packed[index].kind != fast::PackedPrimitive::Other)
+    return fast::packedTest(part.packed[index], pre, r, lanes, c, t, u, v);
+  return fast::primitiveTest(part.bounded[index], pre, r, lanes, c, t, u, v);
+}
+
 }  // namespace
 
 template <int N>
@@ -69,11 +79,9 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
     }
     forEachLeaf(part, r, active, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) {
-        const int32_t id = fast::primitiveId(pi, false, index);
-        if (part.packed[index].kind != fast::PackedPrimitive::Other)
-          fast::testPacked(part.packed[index], pre, id, r, reach, c);
-        else
-          fast::testPacket(part.bounded[index], pre, id, r, reach, c);
+        vfloat<N> t(0.0f), u(0.0f), v(0.0f);
+        const vmask<N> hit = slotTest(part, index, pre, r, reach, c, t, u, v);
+        fast::commit(r, hit, fast::primitiveId(pi, false, index), t, u, v);
       }
       return vmask<N>(false);
     });
@@ -142,12 +150,8 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
     const RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
     forEachLeaf(part, walked, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) {
-        const int32_t id = fast::primitiveId(pi, false, index);
-        const vmask<N> lanes = reach && !blocked;
-        if (part.packed[index].kind != fast::PackedPrimitive::Other)
-          record(fast::packedTest(part.packed[index], pre, walked, lanes, c, t, u, v), id);
-        else
-          record(fast::primitiveTest(part.bounded[index], pre, walked, lanes, c, t, u, v), id);
+        record(slotTest(part, index, pre, walked, reach && !blocked, c, t, u, v),
+               fast::primitiveId(pi, false, index));
         if (done(reach)) break;
       }
       return blocked;
