@@ -48,8 +48,11 @@ def _targets(recs, sizes, table):
         for case, floor in (("mirrors", 38), ("textured", 32)):
             r = _find(recs, case, size, "80x60 interpolate")
             ids = _find(recs, case, size, "80x60 interpolate ids-only")
+            traced = _find(recs, case, size, "80x60 interpolate edges traced")
             shown = r and (f'{r["speedup"]:.2f}x at {_psnr(r)} dB'
-                           + (f' (ids only: {ids["speedup"]:.2f}x at {_psnr(ids)} dB)' if ids else ""))
+                           + (f' (ids only: {ids["speedup"]:.2f}x at {_psnr(ids)} dB)' if ids else "")
+                           + (f' (edges traced: {traced["speedup"]:.2f}x at {_psnr(traced)} dB)'
+                              if traced else ""))
             add(f"scene {SCENE_NUMBER[case]} at {size}, 80x60 interpolate with the contrast split: "
                 f"at least 7x full quality's fps at {floor} dB or more", r, shown,
                 r and r["speedup"] >= 7 and r["psnr_db"] >= floor)
@@ -129,7 +132,9 @@ def subsample_section(recs, plots, table, notes_text):
            "default depth, one split below a base cell), 80x60 split down to the pixel, and the "
            "thesis's pixel sizes. Quality is the subsampled frame against the full-quality one: "
            "PSNR, SSIM, the pixels within 1/255 and the objects seen at full quality that the grid "
-           "missed. `ids-only` turns the contrast split off (the thesis's cell test).\n\n",
+           "missed. `ids-only` turns the contrast split off and traces every edge cell (the thesis's "
+           "cell test); `edges traced` keeps the split but traces every cell mixed at the depth "
+           "limit (`edgeContrast` 0) rather than interpolating those whose corner colours agree.\n\n",
            _targets(recs, sizes, table),
            _thesis_grid_table(recs, table),
            _thesis_pixel_table(recs, table),

@@ -25,7 +25,14 @@ const std::pair<int, int> kGrids[] = {{20, 15}, {40, 30}, {80, 60}, {160, 120}, 
 // any grid of the section has levels above the pixel.
 constexpr int kToThePixel = SubsampleSettings::kMaxGridDepth;
 
-std::function<void(RenderSettings&)> gridTweak(int w, int h, UniformFill fill, float contrast,
+/// The colour thresholds of a variant: the split's and the edge cells'.
+struct Contrasts {
+  float split = SubsampleSettings{}.contrast;
+  float edge = SubsampleSettings{}.edgeContrast;
+};
+constexpr Contrasts kIdsOnly{0, 0};  // the thesis's cell test
+
+std::function<void(RenderSettings&)> gridTweak(int w, int h, UniformFill fill, Contrasts contrasts,
                                                int scale = 1,
                                                int depth = SubsampleSettings{}.depth) {
   return [=](RenderSettings& s) {
@@ -33,20 +40,24 @@ std::function<void(RenderSettings&)> gridTweak(int w, int h, UniformFill fill, f
     s.subsample.gridWidth = w, s.subsample.gridHeight = h;
     s.subsample.depth = depth;
     s.subsample.fill = fill;
-    s.subsample.contrast = contrast;
+    s.subsample.contrast = contrasts.split;
+    s.subsample.edgeContrast = contrasts.edge;
     s.scale = scale;
   };
 }
 
 std::vector<Variant> subsampleVariants() {
   std::vector<Variant> v{{"full quality", nullptr}};
-  const float contrast = SubsampleSettings{}.contrast;
+  const Contrasts contrast;
   for (auto [w, h] : kGrids) {
     const std::string g = std::to_string(w) + "x" + std::to_string(h);
     v.push_back({g + " interpolate", gridTweak(w, h, UniformFill::Interpolate, contrast)});
-    v.push_back({g + " interpolate ids-only", gridTweak(w, h, UniformFill::Interpolate, 0)});
+    v.push_back({g + " interpolate ids-only", gridTweak(w, h, UniformFill::Interpolate, kIdsOnly)});
     v.push_back({g + " exact", gridTweak(w, h, UniformFill::Exact, contrast)});
   }
+  // Every edge cell traced, as the thesis did, beside the default's blending.
+  v.push_back({"80x60 interpolate edges traced",
+               gridTweak(80, 60, UniformFill::Interpolate, {contrast.split, 0})});
   // The default depth beside cells split down to the pixel (the exact-fill target's).
   for (UniformFill fill : {UniformFill::Interpolate, UniformFill::Exact})
     v.push_back({std::string("80x60 ") + (fill == UniformFill::Exact ? "exact" : "interpolate") +

@@ -47,6 +47,7 @@ enum class SettingKey : uint16_t {
   Edge = 0x0025,  // EdgeFill
   EdgeCornerObjectsOnly = 0x0026,
   Contrast = 0x0027,
+  EdgeContrast = 0x0028,
   // stream (0x0100-0x01ff)
   StreamMode = 0x0100,
   JpegQuality = 0x0101,
@@ -92,6 +93,7 @@ struct SessionSettings {
   EdgeFill edge = EdgeFill::Trace;
   bool edgeCornerObjectsOnly = false;
   double contrast = 0.1;
+  double edgeContrast = 0.2;  // as paprsek::SubsampleSettings::edgeContrast
 
   StreamMode streamMode = StreamMode::Jpeg;
   int jpegQuality = 85;

@@ -113,6 +113,7 @@ const std::array kSettings{
     boolean(K::EdgeCornerObjectsOnly, "edge_corner_objects_only",
             field<&S::edgeCornerObjectsOnly>()),
     number(K::Contrast, "contrast", 0, 1, field<&S::contrast>()),
+    number(K::EdgeContrast, "edge_contrast", 0, 1, field<&S::edgeContrast>()),
     named(K::StreamMode, "stream_mode", kStreamModes, field<&S::streamMode>()),
     integer(K::JpegQuality, "jpeg_quality", 1, 100, field<&S::jpegQuality>()),
     boolean(K::Refinement, "refinement", field<&S::refinement>()),

@@ -216,6 +216,11 @@ void addSubsampleOptions(CLI::App& app, Options& o) {
                  "Split cells whose corner colours differ by more than this (0: IDs only)")
       ->check(CLI::Range(0.0f, 1.0f))
       ->capture_default_str();
+  app.add_option("--edge-contrast", s.edgeContrast,
+                 "With interpolation, interpolate cells mixed at the depth limit whose corner "
+                 "colours differ by at most this (0: never)")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
   app.add_flag("--grid-overlay", o.gridOverlay, "Draw the grid's cells over the image");
   app.add_flag("--compare-full", o.compareFull,
                "Also render at full quality and print PSNR, SSIM, objects missed and speed-up");

@@ -16,6 +16,7 @@ SubsampleSettings toSubsample(const proto::SessionSettings& s) {
   r.edge = s.edge == proto::EdgeFill::Trace ? EdgeFill::Trace : EdgeFill::Fill;
   r.edgeCornerObjectsOnly = s.edgeCornerObjectsOnly;
   r.contrast = float(s.contrast);
+  r.edgeContrast = float(s.edgeContrast);
   return r;
 }
 

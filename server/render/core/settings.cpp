@@ -32,6 +32,8 @@ std::optional<std::string> SubsampleSettings::validate() const {
   if (auto e = outOfRange("grid depth", depth, 0, kMaxGridDepth)) return e;
   if (!(contrast >= 0 && contrast <= 1))
     return "contrast: expected 0..1, got " + std::to_string(contrast);
+  if (!(edgeContrast >= 0 && edgeContrast <= 1))
+    return "edge contrast: expected 0..1, got " + std::to_string(edgeContrast);
   return std::nullopt;
 }
 

@@ -34,6 +34,15 @@ struct SubsampleSettings {
   // Split a uniform cell when its corner colours differ by more than this
   // (largest channel difference, display space); 0 compares IDs only.
   float contrast = 0.1f;
+  // With interpolation, a cell still mixed at the depth limit whose corner
+  // colours (of a textured one: modulating and additive, on one texture)
+  // differ by at most this is interpolated all the same; 0 traces or fills
+  // every such cell, as the thesis did. Where the corners saw different
+  // objects but about the same colour (a reflection's far boundary, a wall
+  // behind a wall), tracing the cell's pixels changes little: on scene 2
+  // at 1280x720, 80x60, 0.2 halves the frame's instructions for a picture
+  // still 43.8 dB from full quality (docs/GRID.md, "Leaves").
+  float edgeContrast = 0.2f;
 
   std::optional<std::string> validate() const;
   bool operator==(const SubsampleSettings&) const = default;

@@ -14,6 +14,7 @@ struct SubsampleStats {
   size_t pixelsInterpolated = 0;  // pixels of interpolated, textured and corner-filled cells
   size_t exactCells = 0;          // uniform cells traced against their one object
   size_t edgeCells = 0;           // cells still mixed at the depth limit
+  size_t blendedCells = 0;        // of which interpolated, their colours agreeing
   std::array<size_t, grid::kCellFillCount> cellsByFill{};
   size_t strayedPixels = 0;  // exact-fill pixels that left their cell's path: traced fully
   int deepestLevel = 0;

@@ -38,14 +38,35 @@ float spread(float a, float b, float c, float d) {
   return std::max({a, b, c, d}) - std::min({a, b, c, d});
 }
 
+using Corners = std::array<const grid::Sample*, 4>;
+
 template <class Get>
-bool spreadsBeyond(const std::array<const grid::Sample*, 4>& s, float limit, Get&& get) {
+bool spreadsBeyond(const Corners& s, float limit, Get&& get) {
   auto channel = [&](auto pick) {
     return spread(pick(get(*s[0])), pick(get(*s[1])), pick(get(*s[2])), pick(get(*s[3])));
   };
   return channel([](const grid::Rgb& c) { return c.r; }) > limit ||
          channel([](const grid::Rgb& c) { return c.g; }) > limit ||
          channel([](const grid::Rgb& c) { return c.b; }) > limit;
+}
+
+/// Whether one reconstruction rule serves all four corners: none textured,
+/// or all on one texture with coordinates that do not jump inside the cell.
+bool oneRule(const Corners& q) {
+  const int32_t texture = q[0]->texture;
+  for (const grid::Sample* s : q)
+    if (s->texture != texture) return false;
+  return texture < 0 || !(spread(q[0]->u, q[1]->u, q[2]->u, q[3]->u) > kMaxUvSpread ||
+                          spread(q[0]->v, q[1]->v, q[2]->v, q[3]->v) > kMaxUvSpread);
+}
+
+/// Whether the colours the rule blends (a textured cell's modulating and
+/// additive ones) differ by at most `limit` in every channel.
+bool coloursAgree(const Corners& q, float limit) {
+  if (q[0]->texture < 0)
+    return !spreadsBeyond(q, limit, [](const grid::Sample& x) { return x.color; });
+  return !spreadsBeyond(q, limit, [](const grid::Sample& x) { return x.modulate; }) &&
+         !spreadsBeyond(q, limit, [](const grid::Sample& x) { return x.add; });
 }
 
 /// reconstructCell for an Interpolate cell, eight pixels of a row at a
@@ -403,21 +424,26 @@ uint32_t Subsampler::sampleAt(uint32_t x, uint32_t y) {
   return shared_.findOrAdd(x, y, [&] { return addSample(x, y); });
 }
 
+std::array<const grid::Sample*, 4> Subsampler::cornerSamples(const Node& n) const {
+  const auto& c = n.corners;
+  return {&samples_[c[0]], &samples_[c[1]], &samples_[c[2]], &samples_[c[3]]};
+}
+
 bool Subsampler::uniform(const Node& n) const {
   const auto& c = n.corners;
   for (int k = 1; k < 4; ++k)
     if (!agree(keys_[c[0]], paths_[c[0]], keys_[c[size_t(k)]], paths_[c[size_t(k)]])) return false;
-  const std::vector<grid::Sample>& s = samples_;
-  const std::array<const grid::Sample*, 4> q{&s[c[0]], &s[c[1]], &s[c[2]], &s[c[3]]};
-  const bool textured = q[0]->texture >= 0;
-  if (textured && (spread(q[0]->u, q[1]->u, q[2]->u, q[3]->u) > kMaxUvSpread ||
-                   spread(q[0]->v, q[1]->v, q[2]->v, q[3]->v) > kMaxUvSpread))
-    return false;
+  const Corners q = cornerSamples(n);
+  if (!oneRule(q)) return false;
   const float contrast = settings_->subsample.contrast;
-  if (contrast <= 0) return true;
-  if (!textured) return !spreadsBeyond(q, contrast, [](const grid::Sample& x) { return x.color; });
-  return !spreadsBeyond(q, contrast, [](const grid::Sample& x) { return x.modulate; }) &&
-         !spreadsBeyond(q, contrast, [](const grid::Sample& x) { return x.add; });
+  return contrast <= 0 || coloursAgree(q, contrast);
+}
+
+bool Subsampler::blends(const Node& n) const {
+  const SubsampleSettings& s = settings_->subsample;
+  if (s.fill != UniformFill::Interpolate || s.edgeContrast <= 0) return false;
+  const Corners q = cornerSamples(n);
+  return oneRule(q) && coloursAgree(q, s.edgeContrast);
 }
 
 bool Subsampler::canSplit(const Node& n) const {
@@ -460,22 +486,26 @@ void Subsampler::split(uint32_t index) {
 
 Subsampler::Outcome Subsampler::classify(const Node& n) const {
   if (uniform(n)) return Outcome::Uniform;
-  return canSplit(n) ? Outcome::Split : Outcome::Edge;
+  if (canSplit(n)) return Outcome::Split;
+  return blends(n) ? Outcome::Blend : Outcome::Edge;
 }
 
 void Subsampler::apply(uint32_t index, Outcome outcome) {
   Node& n = nodes_[index];
   const SubsampleSettings& s = settings_->subsample;
+  const bool textured = samples_[n.corners[0]].texture >= 0;
+  const grid::CellFill interpolated =
+      textured ? grid::CellFill::Textured : grid::CellFill::Interpolate;
   switch (outcome) {
-    case Outcome::Uniform: {
-      const bool textured = samples_[n.corners[0]].texture >= 0;
-      n.fill = s.fill == UniformFill::Exact ? grid::CellFill::Traced
-               : textured                   ? grid::CellFill::Textured
-                                            : grid::CellFill::Interpolate;
+    case Outcome::Uniform:
+      n.fill = s.fill == UniformFill::Exact ? grid::CellFill::Traced : interpolated;
       return;
-    }
     case Outcome::Split:
       return split(index);
+    case Outcome::Blend:
+      n.edge = true;
+      n.fill = interpolated;
+      return;
     case Outcome::Edge:
       n.edge = true;
       n.fill = s.edge == EdgeFill::Trace ? grid::CellFill::Traced : grid::CellFill::Corner;
@@ -544,12 +574,14 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
     ++stats.cellsByFill[size_t(cell.fill)];
     if (cell.fill != grid::CellFill::Traced) {
       stats.pixelsInterpolated += pixels;
+      const bool interpolated = cell.fill != grid::CellFill::Corner;
+      if (leafEdge_[i] && interpolated) ++stats.blendedCells;
       continue;
     }
     stats.pixelsTraced += pixels;
     ++(leafEdge_[i] ? stats.edgeCells : stats.exactCells);
   }
-  stats.edgeCells += stats.cellsByFill[size_t(grid::CellFill::Corner)];
+  stats.edgeCells += stats.cellsByFill[size_t(grid::CellFill::Corner)] + stats.blendedCells;
   copyTracedPixels(image, grid);
   stats.strayedPixels = frame.totalStrays;
   stats.fillMs = millisecondsSince(fillStart);

@@ -52,12 +52,17 @@ class Subsampler {
   void start(const FrameRequest& request, grid::GridFrame& grid);
   uint32_t addSample(uint32_t x, uint32_t y);
   uint32_t sampleAt(uint32_t x, uint32_t y);  // shared by neighbouring cells
+  std::array<const grid::Sample*, 4> cornerSamples(const Node& n) const;
   bool uniform(const Node& n) const;
+  /// Whether a cell mixed at the depth limit is interpolated all the same,
+  /// its corners' colours agreeing (SubsampleSettings::edgeContrast).
+  bool blends(const Node& n) const;
   bool canSplit(const Node& n) const;
   void split(uint32_t node);
   /// What a cell of the active level becomes: uniform (its fill), split,
-  /// or mixed at the limit. Reads only; run on many cells at once.
-  enum class Outcome : uint8_t { Uniform, Split, Edge };
+  /// mixed at the limit but interpolated (blend), or mixed at the limit.
+  /// Reads only; run on many cells at once.
+  enum class Outcome : uint8_t { Uniform, Split, Blend, Edge };
   Outcome classify(const Node& n) const;
   void apply(uint32_t node, Outcome outcome);
   void emitLeaves(uint32_t node);
@@ -75,7 +80,8 @@ class Subsampler {
   std::vector<grid::Sample> samples_;
   std::vector<SamplePath> paths_;
   std::vector<SampleKey> keys_;
-  std::vector<uint8_t> leafEdge_;  // per grid cell: edge-traced (else exact, when Traced)
+  // Per grid cell: mixed at the depth limit (for a Traced cell: edge-traced, else exact).
+  std::vector<uint8_t> leafEdge_;
   std::vector<grid::CellBox> boxes_;  // per grid cell: its pixels
   grid::LatticeIndex shared_;
   std::vector<TraceCounters> chunkCounters_;

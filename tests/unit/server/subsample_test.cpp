@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "grid/canonical_order.h"
@@ -47,7 +48,8 @@ FrameRequest request(bool subsample, int depth = 4) {
   s.subsample.enabled = subsample;
   s.subsample.gridWidth = 20, s.subsample.gridHeight = 15;
   s.subsample.depth = depth;
-  s.subsample.contrast = 0;  // identifiers only, unless a test says otherwise
+  s.subsample.contrast = 0;      // identifiers only, unless a test says otherwise
+  s.subsample.edgeContrast = 0;  // the thesis's edge cells, traced or filled
   return r;
 }
 
@@ -190,6 +192,47 @@ TEST(Subsample, EdgeFillUsesNoTracingAtTheEdges) {
   Rendered corners = render(scene, r);
   EXPECT_GT(sub(corners).pixelsTraced, 0u);
   EXPECT_GT(psnr(corners.out.image, render(scene, request(false)).out.image), 35);
+}
+
+/// The largest channel difference between a cell's corner colours.
+float cornerSpread(const grid::GridFrame& g, const grid::Cell& c) {
+  float most = 0;
+  for (uint32_t a : c.corners)
+    for (uint32_t b : c.corners) {
+      const grid::Rgb &p = g.samples[a].color, &q = g.samples[b].color;
+      most = std::max({most, p.r - q.r, p.g - q.g, p.b - q.b});
+    }
+  return most;
+}
+
+TEST(Subsample, EdgeCellsWhoseColoursAgreeAreInterpolated) {
+  // A faint lamp casts the ball's shadow beside it: its edge cells differ
+  // in a light but hardly in colour, unlike the ball's outline on the floor.
+  auto scene =
+      floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}, {"lamp", {6, 4, 0}, {1, 1, 1}, 0.1f, {}}});
+  FrameRequest thesis = request(true, 1);
+  thesis.settings.subsample.contrast = 0.2f;  // no cell interpolated wider than that
+  FrameRequest blended = thesis;
+  blended.settings.subsample.edgeContrast = 0.2f;
+  Rendered t = render(scene, thesis), g = render(scene, blended);
+  EXPECT_EQ(sub(t).blendedCells, 0u);
+  ASSERT_GT(sub(g).blendedCells, 10u);
+  EXPECT_EQ(sub(g).edgeCells, sub(t).edgeCells);  // the same cells are mixed at the limit
+  EXPECT_LT(sub(g).pixelsTraced, sub(t).pixelsTraced);
+  size_t traced = 0;
+  for (const grid::Cell& c : g.out.grid.cells) {
+    if (c.fill == grid::CellFill::Traced) {
+      ++traced;
+      continue;
+    }
+    EXPECT_LE(cornerSpread(g.out.grid, c), 0.2f);
+  }
+  EXPECT_GT(traced, 10u);  // the ball's outline stays traced
+  const Image8 full = render(scene, request(false)).out.image;
+  EXPECT_GT(psnr(g.out.image, full), 35);
+  // Exact fill keeps every edge traced: its pixels equal full quality's.
+  blended.settings.subsample.fill = UniformFill::Exact;
+  EXPECT_EQ(sub(render(scene, blended)).blendedCells, 0u);
 }
 
 TEST(Subsample, ContrastSplitsHighlightsInsideOneObject) {
