@@ -7,15 +7,12 @@
 #include <optional>
 #include <type_traits>
 
-#ifdef __AVX2__
-#include <immintrin.h>
-#endif
-
 #include "grid/cell_geometry.h"
 #include "grid/grid_codec.h"
 #include "grid/reconstruct.h"
 #include "render/fast/fast_queries.h"
 #include "render/simd/lanes.h"
+#include "render/subsample/cell_fill.h"
 #include "render/subsample/corner_objects.h"
 #include "render/subsample/packet_points.h"
 #include "render/subsample/sample_policies.h"
@@ -71,67 +68,6 @@ bool coloursAgree(const Corners& q, float limit) {
     return !spreadsBeyond(q, limit, [](const grid::Sample& x) { return x.color; });
   return !spreadsBeyond(q, limit, [](const grid::Sample& x) { return x.modulate; }) &&
          !spreadsBeyond(q, limit, [](const grid::Sample& x) { return x.add; });
-}
-
-/// Stores `n` pixels given as words (r in the low byte, then g, b) as RGB
-/// bytes at `p`, touching no byte beyond them: cells next to each other
-/// are filled at the same time.
-PAPRSEK_SIMD_INLINE void storePixels(uint8_t* p, const uint32_t* words, int n) {
-  static_assert(std::endian::native == std::endian::little, "r is the word's first byte");
-#ifdef __AVX2__
-  if (n == 8) {  // packed in registers: 24 bytes in two stores
-    const __m256i w = _mm256_load_si256(reinterpret_cast<const __m256i*>(words));
-    const __m256i bytes = _mm256_shuffle_epi8(
-        w, _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,  //
-                            0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1));
-    const __m256i packed =
-        _mm256_permutevar8x32_epi32(bytes, _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 3, 7));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_castsi256_si128(packed));
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(p + 16), _mm256_extracti128_si256(packed, 1));
-    return;
-  }
-#endif
-  // Four bytes a pixel, whose last the next pixel overwrites; three for the last.
-  for (int i = 0; i + 1 < n; ++i, p += 3) std::memcpy(p, &words[i], 4);
-  std::memcpy(p, &words[n - 1], 3);
-}
-
-/// reconstructCell for an Interpolate cell, eight pixels of a row at a
-/// time: the very same operations in the same order (docs/GRID.md's
-/// rule), so the bytes equal those of every other reconstruction.
-void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
-                     uint8_t* image) {
-  constexpr int L = 8;
-  using V = vfloat<L>;
-  using I = vint<L>;
-  const grid::Rgb& a = g.samples[cell.corners[grid::kTopLeft]].color;
-  const grid::Rgb& b = g.samples[cell.corners[grid::kTopRight]].color;
-  const grid::Rgb& c = g.samples[cell.corners[grid::kBottomLeft]].color;
-  const grid::Rgb& d = g.samples[cell.corners[grid::kBottomRight]].color;
-  const float w = box.x1 - box.x0, h = box.y1 - box.y0;
-  const V lane([](int i) { return float(i); });
-  // channelByte: vmax and vmin give their second operand for a NaN, so a
-  // NaN becomes 0. Inlined by force: GCC 12 left it a call for every
-  // channel of eight pixels.
-  auto byte = [](V v) PAPRSEK_SIMD_INLINE_LAMBDA {
-    return stdx::static_simd_cast<I>(vmin(vmax(v, V(0.0f)), V(1.0f)) * 255.0f + 0.5f);
-  };
-  // Column groups outside, rows inside: a group's weights across are the
-  // same on every row.
-  for (int x0 = box.columns.begin; x0 < box.columns.end; x0 += L) {
-    const V fx = (lane + float(x0) + 0.5f - box.x0) / w, gx = 1.0f - fx;
-    const int n = std::min(L, box.columns.end - x0);
-    for (int y = box.rows.begin; y < box.rows.end; ++y) {
-      const float fy = (float(y) + 0.5f - box.y0) / h, gy = 1 - fy;
-      const V tl = gx * gy, tr = fx * gy, bl = gx * fy, br = fx * fy;
-      const I rgb = byte(a.r * tl + b.r * tr + c.r * bl + d.r * br) |
-                    byte(a.g * tl + b.g * tr + c.g * bl + d.g * br) << 8 |
-                    byte(a.b * tl + b.b * tr + c.b * bl + d.b * br) << 16;
-      alignas(32) uint32_t words[L];
-      rgb.copy_to(reinterpret_cast<int32_t*>(words), stdx::element_aligned);
-      storePixels(image + (size_t(y) * size_t(g.width) + size_t(x0)) * 3, words, n);
-    }
-  }
 }
 
 }  // namespace
@@ -380,6 +316,8 @@ struct Subsampler::Frame {
                      tracer ? &*tracer : nullptr);
         else if (cells[i].fill == grid::CellFill::Interpolate)
           interpolateCell(*self.grid_, cells[i], self.boxes_[i], image.pixels.data());
+        else if (cells[i].fill == grid::CellFill::Textured)
+          texturedCell(*self.grid_, cells[i], self.boxes_[i], textures, image.pixels.data());
         else
           grid::reconstructCell(*self.grid_, cells[i], &textures, image.pixels.data());
       }

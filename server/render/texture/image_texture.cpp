@@ -57,4 +57,8 @@ Color ImageTexture::sample(Vec2 uv) const {
   return lerp(bottom, top, fy);
 }
 
+void ImageTexture::sampleMany(const Vec2* uv, int n, Color* out) const {
+  sampleEach(*this, uv, n, out);
+}
+
 }  // namespace paprsek

@@ -91,7 +91,15 @@ float CheckerTexture::period() const { return checks_ > 0 ? 2.0f / checks_ : 0.0
 Color CheckerTexture::sample(Vec2 uv) const {
   double s = std::floor(double(uv.x * checks_)) + std::floor(double(uv.y * checks_));
   if (!std::isfinite(s)) return a_;
-  return std::fmod(s, 2.0) == 0 ? a_ : b_;
+  // The parity of the sum of floors: within 2^62 an integer's low bit
+  // (two's complement: right for negatives too), else std::fmod.
+  constexpr double kExact = 4611686018427387904.0;  // 2^62
+  const bool even = std::fabs(s) < kExact ? (int64_t(s) & 1) == 0 : std::fmod(s, 2.0) == 0;
+  return even ? a_ : b_;
+}
+
+void CheckerTexture::sampleMany(const Vec2* uv, int n, Color* out) const {
+  sampleEach(*this, uv, n, out);
 }
 
 MarbleTexture::MarbleTexture(Color a, Color b, float frequency, float turbulence, int octaves,
@@ -114,6 +122,10 @@ Color MarbleTexture::sample(Vec2 uv) const {
   return lerp(a_, b_, t * t);
 }
 
+void MarbleTexture::sampleMany(const Vec2* uv, int n, Color* out) const {
+  sampleEach(*this, uv, n, out);
+}
+
 WoodTexture::WoodTexture(Color a, Color b, float rings, float turbulence, uint32_t seed)
     : a_(a), b_(b), rings_(rings), turbulence_(turbulence), seed_(seed) {}
 
@@ -125,6 +137,10 @@ Color WoodTexture::sample(Vec2 uv) const {
   float ring = d - std::floor(d);
   float t = 0.5f - 0.5f * std::cos(2.0f * std::numbers::pi_v<float> * ring);
   return lerp(a_, b_, t * t);
+}
+
+void WoodTexture::sampleMany(const Vec2* uv, int n, Color* out) const {
+  sampleEach(*this, uv, n, out);
 }
 
 }  // namespace paprsek

@@ -18,11 +18,22 @@ class Texture {
  public:
   virtual ~Texture() = default;
   virtual Color sample(Vec2 uv) const = 0;
+  /// sample() at each of `n` points: one virtual call for them all.
+  virtual void sampleMany(const Vec2* uv, int n, Color* out) const {
+    for (int i = 0; i < n; ++i) out[i] = sample(uv[i]);
+  }
   /// The smallest p > 0 with sample(uv) == sample(uv + (p, 0)) ==
   /// sample(uv + (0, p)) everywhere, or 0 when the texture does not repeat:
   /// how much texture space a baked bitmap of it must cover to repeat.
   virtual float period() const { return 0.0f; }
 };
+
+/// Texture::sampleMany of a final texture: its own sample() at each point,
+/// inlined in the file that defines it.
+template <class T>
+void sampleEach(const T& texture, const Vec2* uv, int n, Color* out) {
+  for (int i = 0; i < n; ++i) out[i] = texture.T::sample(uv[i]);
+}
 
 enum class WrapMode { Repeat, Clamp };
 
@@ -33,6 +44,7 @@ class ImageTexture final : public Texture {
   ImageTexture(std::shared_ptr<const Image8> image, WrapMode wrap,
                Filter filter = Filter::Bilinear);
   Color sample(Vec2 uv) const override;
+  void sampleMany(const Vec2* uv, int n, Color* out) const override;
   const Image8& image() const { return *image_; }
   WrapMode wrap() const { return wrap_; }
 
@@ -48,6 +60,7 @@ class CheckerTexture final : public Texture {
  public:
   CheckerTexture(Color a, Color b, float checks);
   Color sample(Vec2 uv) const override;
+  void sampleMany(const Vec2* uv, int n, Color* out) const override;
   float period() const override;
 
  private:
@@ -61,6 +74,7 @@ class MarbleTexture final : public Texture {
  public:
   MarbleTexture(Color a, Color b, float frequency, float turbulence, int octaves, uint32_t seed);
   Color sample(Vec2 uv) const override;
+  void sampleMany(const Vec2* uv, int n, Color* out) const override;
 
  private:
   Color a_, b_;
@@ -74,6 +88,7 @@ class WoodTexture final : public Texture {
  public:
   WoodTexture(Color a, Color b, float rings, float turbulence, uint32_t seed);
   Color sample(Vec2 uv) const override;
+  void sampleMany(const Vec2* uv, int n, Color* out) const override;
 
  private:
   Color a_, b_;

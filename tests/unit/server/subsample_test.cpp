@@ -252,6 +252,7 @@ TEST(Subsample, GridReconstructsToTheRenderedImage) {
     const CameraSpec& c = scene->camera;
     r.camera = *Camera::lookAt(c.eye, c.target, c.up, c.fovY);
     r.settings.subsample.contrast = 0.1f;
+    r.settings.subsample.edgeContrast = SubsampleSettings{}.edgeContrast;
     Rendered g = render(scene, r);
     TextureTable textures(*scene);
     std::vector<uint8_t> rebuilt;

@@ -119,6 +119,35 @@ TEST(CheckerTexture, SwitchesColourAtEachBoundary) {
   EXPECT_EQ(t.sample({-0.2501f, 0.1f}), a);
 }
 
+TEST(CheckerTexture, ParityHoldsFarFromTheOrigin) {
+  const Color a{1, 0, 0}, b{0, 0, 1};
+  CheckerTexture t(a, b, 1);
+  EXPECT_EQ(t.sample({-3.5f, 0.5f}), a);   // floors -4 and 0
+  EXPECT_EQ(t.sample({-3.5f, -0.5f}), b);  // -4 and -1
+  EXPECT_EQ(t.sample({3e7f, 1.5f}), b);    // an even float beyond 2^24, and 1
+  EXPECT_EQ(t.sample({-3e7f, 1.5f}), b);
+  EXPECT_EQ(t.sample({1e18f, 1.5f}), a);  // beyond 2^53 the 1 is lost in the sum
+  EXPECT_EQ(t.sample({1e30f, 1.5f}), a);  // beyond int64 too
+  EXPECT_EQ(t.sample({-1e30f, -1e30f}), a);
+}
+
+TEST(Texture, SampleManyEqualsSampleOnEveryTexture) {
+  const std::shared_ptr<const Texture> textures[] = {
+      std::make_shared<ImageTexture>(texture(WrapMode::Repeat)),
+      std::make_shared<CheckerTexture>(Color{1, 0, 0}, Color{0, 0, 1}, 3),
+      std::make_shared<MarbleTexture>(Color{0.9f, 0.9f, 0.85f}, Color{0.2f, 0.25f, 0.3f}, 4, 2, 5,
+                                      11),
+      std::make_shared<WoodTexture>(Color{0.8f, 0.55f, 0.3f}, Color{0.45f, 0.25f, 0.1f}, 12, 1.5f,
+                                    3)};
+  Vec2 uv[40];
+  for (int i = 0; i < 40; ++i) uv[i] = {0.37f * float(i) - 7.1f, 1.3f - 0.11f * float(i * i)};
+  for (const auto& t : textures) {
+    Color many[40];
+    t->sampleMany(uv, 40, many);
+    for (int i = 0; i < 40; ++i) EXPECT_EQ(many[i], t->sample(uv[i])) << i;
+  }
+}
+
 TEST(GradientNoise, FixedValuesAtFixedPoints) {
   // Computed once; the fixed-point noise gives these bits on every platform.
   EXPECT_EQ(gradientNoise({0.5f, 0.5f}, 0), -0.135301501f);

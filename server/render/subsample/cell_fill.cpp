@@ -1,0 +1,127 @@
+#include "render/subsample/cell_fill.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+#include "render/simd/lanes.h"
+
+#ifdef __AVX2__
+#include <immintrin.h>
+#endif
+
+namespace paprsek {
+namespace {
+
+constexpr int L = 8;
+using V = vfloat<L>;
+using I = vint<L>;
+
+/// Stores `n` pixels given as words (r in the low byte, then g, b) as RGB
+/// bytes at `p`, touching no byte beyond them: cells next to each other
+/// are filled at the same time.
+PAPRSEK_SIMD_INLINE void storePixels(uint8_t* p, const uint32_t* words, int n) {
+  static_assert(std::endian::native == std::endian::little, "r is the word's first byte");
+#ifdef __AVX2__
+  if (n == L) {  // packed in registers: 24 bytes in two stores
+    const __m256i w = _mm256_load_si256(reinterpret_cast<const __m256i*>(words));
+    const __m256i bytes = _mm256_shuffle_epi8(
+        w, _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,  //
+                            0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1));
+    const __m256i packed =
+        _mm256_permutevar8x32_epi32(bytes, _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 3, 7));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_castsi256_si128(packed));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(p + 16), _mm256_extracti128_si256(packed, 1));
+    return;
+  }
+#endif
+  // Four bytes a pixel, whose last the next pixel overwrites; three for the last.
+  for (int i = 0; i + 1 < n; ++i, p += 3) std::memcpy(p, &words[i], 4);
+  std::memcpy(p, &words[n - 1], 3);
+}
+
+/// The bilinear weights of the four corners at eight pixel centres.
+struct Weights {
+  V tl, tr, bl, br;
+  PAPRSEK_SIMD_INLINE V blend(float a, float b, float c, float d) const {
+    return a * tl + b * tr + c * bl + d * br;
+  }
+};
+
+/// channelByte: vmax and vmin give their second operand for a NaN, so a
+/// NaN becomes 0.
+PAPRSEK_SIMD_INLINE I channelBytes(V v) {
+  return stdx::static_simd_cast<I>(vmin(vmax(v, V(0.0f)), V(1.0f)) * 255.0f + 0.5f);
+}
+
+PAPRSEK_SIMD_INLINE I pixelWords(V r, V g, V b) {
+  return channelBytes(r) | channelBytes(g) << 8 | channelBytes(b) << 16;
+}
+
+/// Calls pixels(weights, n) for each group of up to eight pixels of a row
+/// of the cell and stores the words it returns. Column groups outside,
+/// rows inside: a group's weights across are the same on every row.
+template <class PixelsFn>
+PAPRSEK_SIMD_INLINE void fillGroups(const grid::GridFrame& g, const grid::CellBox& box,
+                                    uint8_t* image, PixelsFn&& pixels) {
+  const float w = box.x1 - box.x0, h = box.y1 - box.y0;
+  const V lane([](int i) { return float(i); });
+  for (int x0 = box.columns.begin; x0 < box.columns.end; x0 += L) {
+    const V fx = (lane + float(x0) + 0.5f - box.x0) / w, gx = 1.0f - fx;
+    const int n = std::min(L, box.columns.end - x0);
+    for (int y = box.rows.begin; y < box.rows.end; ++y) {
+      const float fy = (float(y) + 0.5f - box.y0) / h, gy = 1 - fy;
+      const I rgb = pixels(Weights{gx * gy, fx * gy, gx * fy, fx * fy}, n);
+      alignas(32) uint32_t words[L];
+      rgb.copy_to(reinterpret_cast<int32_t*>(words), stdx::element_aligned);
+      storePixels(image + (size_t(y) * size_t(g.width) + size_t(x0)) * 3, words, n);
+    }
+  }
+}
+
+struct Corners {
+  const grid::Sample &a, &b, &c, &d;
+  Corners(const grid::GridFrame& g, const grid::Cell& cell)
+      : a(g.samples[cell.corners[grid::kTopLeft]]),
+        b(g.samples[cell.corners[grid::kTopRight]]),
+        c(g.samples[cell.corners[grid::kBottomLeft]]),
+        d(g.samples[cell.corners[grid::kBottomRight]]) {}
+  template <class Get>
+  PAPRSEK_SIMD_INLINE V blend(const Weights& k, Get&& get) const {
+    return k.blend(get(a), get(b), get(c), get(d));
+  }
+};
+
+}  // namespace
+
+void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
+                     uint8_t* image) {
+  const Corners q(g, cell);
+  fillGroups(g, box, image, [&](const Weights& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
+    return pixelWords(q.blend(k, [](const grid::Sample& s) { return s.color.r; }),
+                      q.blend(k, [](const grid::Sample& s) { return s.color.g; }),
+                      q.blend(k, [](const grid::Sample& s) { return s.color.b; }));
+  });
+}
+
+void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
+                  const TextureTable& textures, uint8_t* image) {
+  const Corners q(g, cell);
+  const int32_t texture = q.a.texture;
+  fillGroups(g, box, image, [&](const Weights& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
+    alignas(32) float u[L], v[L], tr[L] = {}, tg[L] = {}, tb[L] = {};
+    q.blend(k, [](const grid::Sample& s) { return s.u; }).copy_to(u, stdx::element_aligned);
+    q.blend(k, [](const grid::Sample& s) { return s.v; }).copy_to(v, stdx::element_aligned);
+    textures.sampleMany(texture, u, v, n, tr, tg, tb);
+    auto channel = [&](const float* t, auto pick) PAPRSEK_SIMD_INLINE_LAMBDA {
+      const V m = q.blend(k, [&](const grid::Sample& s) { return pick(s.modulate); });
+      const V add = q.blend(k, [&](const grid::Sample& s) { return pick(s.add); });
+      return V(t, stdx::element_aligned) * m + add;
+    };
+    return pixelWords(channel(tr, [](const grid::Rgb& c) { return c.r; }),
+                      channel(tg, [](const grid::Rgb& c) { return c.g; }),
+                      channel(tb, [](const grid::Rgb& c) { return c.b; }));
+  });
+}
+
+}  // namespace paprsek
