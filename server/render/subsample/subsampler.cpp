@@ -1,9 +1,7 @@
 #include "render/subsample/subsampler.h"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
-#include <cstring>
 #include <optional>
 #include <type_traits>
 
@@ -11,7 +9,6 @@
 #include "grid/grid_codec.h"
 #include "grid/reconstruct.h"
 #include "render/fast/fast_queries.h"
-#include "render/simd/lanes.h"
 #include "render/subsample/cell_fill.h"
 #include "render/subsample/corner_objects.h"
 #include "render/subsample/packet_points.h"
