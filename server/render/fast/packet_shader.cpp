@@ -1,6 +1,26 @@
 #include "render/fast/packet_shader.h"
 
 namespace paprsek {
+
+namespace {
+
+/// (R.V)^shininess on the shiny lanes: by squaring when they share one
+/// whole shininess (every material of the thesis scenes has one), else
+/// through exp2 and log2.
+template <int N>
+vfloat<N> highlight(const vfloat<N>& rv, const vfloat<N>& shininess, vmask<N> shiny) {
+  // Each squaring doubles the rounding error: up to 256, x^n stays within
+  // 2e-5 of the exact power, as powPositive does.
+  constexpr float kMostSquared = 256;
+  const float first = shininess[stdx::find_first_set(shiny)];
+  if (first >= 1 && first <= kMostSquared && first == std::floor(first) &&
+      stdx::all_of(!shiny || shininess == first))
+    return powWhole<N>(rv, unsigned(first));
+  return powPositive<N>(rv, shininess);
+}
+
+}  // namespace
+
 namespace {
 
 template <int N>
@@ -168,7 +188,7 @@ typename PacketShader<N>::LocalLight PacketShader<N>::shadeLocal(const RayPacket
                            (2.0f * nl * s.nz - lz) * r.dz);
     const vmask<N> shiny = lit && s.ks > 0 && rv > 0;
     if (stdx::none_of(shiny)) continue;
-    const vfloat<N> spec = s.ks * powPositive<N>(rv, s.shininess);
+    const vfloat<N> spec = s.ks * highlight<N>(rv, s.shininess, shiny);
     where(shiny, h.r) = h.r + rad.x * s.sr * spec;
     where(shiny, h.g) = h.g + rad.y * s.sg * spec;
     where(shiny, h.b) = h.b + rad.z * s.sb * spec;

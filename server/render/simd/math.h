@@ -3,6 +3,7 @@
 // data-parallel maths falls back to one scalar call per lane; these stay
 // on the vector registers with relative errors below 1e-6.
 
+#include <cmath>
 #include <cstdint>
 
 #include "render/simd/lanes.h"
@@ -61,6 +62,22 @@ vfloat<N> powPositive(const vfloat<N>& x, const vfloat<N>& y) {
   vfloat<N> r = exp2Fast<N>(y * log2Positive<N>(vmax(x, vfloat<N>(1e-30f))));
   where(x <= 0.0f, r) = 0.0f;
   return r;
+}
+
+/// x^n for a whole n >= 1 and x >= 0, by squaring: about 2 log2(n)
+/// multiplications (relative error about n / 2^24). Flushes to 0 where x^n would fall
+/// below 2^-126, as exp2Fast does, so that no product is subnormal.
+template <int N>
+vfloat<N> powWhole(vfloat<N> x, unsigned n) {
+  const float smallest = std::exp2(-126.0f / float(n));  // from here every product is normal
+  where(x < smallest, x) = 0.0f;
+  vfloat<N> r(1.0f);
+  for (;;) {
+    if (n & 1) r *= x;
+    n >>= 1;
+    if (n == 0) return r;
+    x *= x;
+  }
 }
 
 }  // namespace paprsek

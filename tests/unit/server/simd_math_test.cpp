@@ -24,6 +24,32 @@ TEST(SimdMath, PowMatchesTheStandardLibrary) {
   EXPECT_LT(worst, 2e-5);
 }
 
+TEST(SimdMath, WholePowersMatchTheStandardLibraryAndFlushTinyResults) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> base(0, 1);
+  for (unsigned n : {1u, 2u, 3u, 20u, 40u, 60u, 80u, 120u, 255u, 256u}) {
+    double worst = 0;
+    for (int i = 0; i < 2000; ++i) {
+      vfloat<16> x([&](int) { return base(rng); });
+      vfloat<16> r = powWhole<16>(x, n);
+      for (int lane = 0; lane < 16; ++lane) {
+        const double expected = std::pow(double(x[lane]), double(n));
+        const float got = r[lane];
+        EXPECT_TRUE(got == 0 || std::isnormal(got)) << x[lane] << "^" << n;
+        if (expected < 0x1p-120) continue;  // flushed or not: invisible either way
+        worst = std::max(worst, std::fabs(double(got) - expected) / expected);
+      }
+    }
+    EXPECT_LT(worst, 2e-5) << "n = " << n;
+  }
+  vfloat<4> edge([](int i) { return i == 0 ? 0.0f : (i == 1 ? 1.0f : (i == 2 ? 0.5f : 1e-20f)); });
+  vfloat<4> p = powWhole<4>(edge, 40);
+  EXPECT_EQ(p[0], 0.0f);
+  EXPECT_EQ(p[1], 1.0f);
+  EXPECT_EQ(p[2], std::ldexp(1.0f, -40));  // exact: powers of two
+  EXPECT_EQ(p[3], 0.0f);
+}
+
 TEST(SimdMath, Log2AndExp2AtExactPoints) {
   vfloat<8> x([](int i) { return float(1 << i); });
   vfloat<8> l = log2Positive<8>(x);
