@@ -61,6 +61,9 @@ PAPRSEK_SIMD_INLINE vmask<N> planeOffsetHits(const RayPacket<N>& r, Vec3 n, floa
   return denom != 0 && t > r.tMin && t < r.tMax;
 }
 
+/// Relative widening of triangleHitsFrom's early test of u.
+inline constexpr float kUSlack = 1e-5f;
+
 /// Möller–Trumbore per lane (detail::intersectTriangle) on the edges e1 =
 /// b - a, e2 = c - a, from s = origin - a: one value per lane (S a
 /// vfloat<N>) or, for rays sharing their origin, one for all (S a float).
@@ -71,8 +74,15 @@ PAPRSEK_SIMD_INLINE vmask<N> triangleHitsFrom(const RayPacket<N>& r, S sx, S sy,
   const vfloat<N> py = r.dz * e2.x - r.dx * e2.z;
   const vfloat<N> pz = r.dx * e2.y - r.dy * e2.x;
   const vfloat<N> det = e1.x * px + e1.y * py + e1.z * pz;
+  const vfloat<N> uDet = sx * px + sy * py + sz * pz;  // u * det
+  // Most tests miss here: u = uDet / det outside [0, 1], seen without
+  // waiting on the division (u det^2 against 0 and det^2, a little wide so
+  // that no lane the division would keep is lost to rounding).
+  const vfloat<N> det2 = det * det, uDet2 = uDet * det;
+  if (stdx::none_of(uDet2 >= -kUSlack * det2 && uDet2 <= (1 + kUSlack) * det2 && det != 0))
+    return vmask<N>(false);
   const vfloat<N> inv = 1.0f / det;
-  u = (sx * px + sy * py + sz * pz) * inv;
+  u = uDet * inv;
   vmask<N> ok = det != 0 && u >= 0 && u <= 1;
   if (stdx::none_of(ok)) return ok;
   const S qx = sy * e1.z - sz * e1.y;
