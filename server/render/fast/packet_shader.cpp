@@ -1,7 +1,6 @@
 #include "render/fast/packet_shader.h"
 
 namespace paprsek {
-
 namespace {
 
 /// (R.V)^shininess on the shiny lanes: by squaring when they share one
@@ -18,10 +17,6 @@ vfloat<N> highlight(const vfloat<N>& rv, const vfloat<N>& shininess, vmask<N> sh
     return powWhole<N>(rv, unsigned(first));
   return powPositive<N>(rv, shininess);
 }
-
-}  // namespace
-
-namespace {
 
 template <int N>
 uint64_t lanes(const vmask<N>& m) {

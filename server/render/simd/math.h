@@ -65,8 +65,9 @@ vfloat<N> powPositive(const vfloat<N>& x, const vfloat<N>& y) {
 }
 
 /// x^n for a whole n >= 1 and x >= 0, by squaring: about 2 log2(n)
-/// multiplications (relative error about n / 2^24). Flushes to 0 where x^n would fall
-/// below 2^-126, as exp2Fast does, so that no product is subnormal.
+/// multiplications, a relative error of about n / 2^24. Flushes to 0 where
+/// x^n would fall below 2^-126, as exp2Fast does, so that no product is
+/// subnormal.
 template <int N>
 vfloat<N> powWhole(vfloat<N> x, unsigned n) {
   const float smallest = std::exp2(-126.0f / float(n));  // from here every product is normal

@@ -109,18 +109,18 @@ void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::
   const Corners q(g, cell);
   const int32_t texture = q.a.texture;
   fillGroups(g, box, image, [&](const Weights& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
-    alignas(32) float u[L], v[L], tr[L] = {}, tg[L] = {}, tb[L] = {};
+    alignas(32) float u[L], v[L], texR[L] = {}, texG[L] = {}, texB[L] = {};
     q.blend(k, [](const grid::Sample& s) { return s.u; }).copy_to(u, stdx::element_aligned);
     q.blend(k, [](const grid::Sample& s) { return s.v; }).copy_to(v, stdx::element_aligned);
-    textures.sampleMany(texture, u, v, n, tr, tg, tb);
+    textures.sampleMany(texture, u, v, n, texR, texG, texB);
     auto channel = [&](const float* t, auto pick) PAPRSEK_SIMD_INLINE_LAMBDA {
       const V m = q.blend(k, [&](const grid::Sample& s) { return pick(s.modulate); });
       const V add = q.blend(k, [&](const grid::Sample& s) { return pick(s.add); });
       return V(t, stdx::element_aligned) * m + add;
     };
-    return pixelWords(channel(tr, [](const grid::Rgb& c) { return c.r; }),
-                      channel(tg, [](const grid::Rgb& c) { return c.g; }),
-                      channel(tb, [](const grid::Rgb& c) { return c.b; }));
+    return pixelWords(channel(texR, [](const grid::Rgb& c) { return c.r; }),
+                      channel(texG, [](const grid::Rgb& c) { return c.g; }),
+                      channel(texB, [](const grid::Rgb& c) { return c.b; }));
   });
 }
 
