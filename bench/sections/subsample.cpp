@@ -48,27 +48,27 @@ std::function<void(RenderSettings&)> gridTweak(int w, int h, UniformFill fill, C
 
 std::vector<Variant> subsampleVariants() {
   std::vector<Variant> v{{"full quality", nullptr}};
-  const Contrasts contrast;
+  const Contrasts defaults;
   for (auto [w, h] : kGrids) {
     const std::string g = std::to_string(w) + "x" + std::to_string(h);
-    v.push_back({g + " interpolate", gridTweak(w, h, UniformFill::Interpolate, contrast)});
+    v.push_back({g + " interpolate", gridTweak(w, h, UniformFill::Interpolate, defaults)});
     v.push_back({g + " interpolate ids-only", gridTweak(w, h, UniformFill::Interpolate, kIdsOnly)});
-    v.push_back({g + " exact", gridTweak(w, h, UniformFill::Exact, contrast)});
+    v.push_back({g + " exact", gridTweak(w, h, UniformFill::Exact, defaults)});
   }
   // Every edge cell traced, as the thesis did, beside the default's blending.
   v.push_back({"80x60 interpolate edges traced",
-               gridTweak(80, 60, UniformFill::Interpolate, {contrast.split, 0})});
+               gridTweak(80, 60, UniformFill::Interpolate, {defaults.split, 0})});
   // The default depth beside cells split down to the pixel (the exact-fill target's).
   for (UniformFill fill : {UniformFill::Interpolate, UniformFill::Exact})
     v.push_back({std::string("80x60 ") + (fill == UniformFill::Exact ? "exact" : "interpolate") +
                      " to the pixel",
-                 gridTweak(80, 60, fill, contrast, 1, kToThePixel)});
+                 gridTweak(80, 60, fill, defaults, 1, kToThePixel)});
   for (int scale : {2, 4}) {
     const std::string k = "pixel " + std::to_string(scale) + "x" + std::to_string(scale);
     v.push_back({k, [scale](RenderSettings& s) { s.scale = scale; }});
     for (auto [w, h] : {kGrids[0], kGrids[2]})
       v.push_back({k + " + " + std::to_string(w) + "x" + std::to_string(h) + " interpolate",
-                   gridTweak(w, h, UniformFill::Interpolate, contrast, scale)});
+                   gridTweak(w, h, UniformFill::Interpolate, defaults, scale)});
   }
   return v;
 }

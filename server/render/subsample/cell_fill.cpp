@@ -79,6 +79,8 @@ PAPRSEK_SIMD_INLINE void fillGroups(const grid::GridFrame& g, const grid::CellBo
   }
 }
 
+float component(const grid::Rgb& c, int a) { return a == 0 ? c.r : (a == 1 ? c.g : c.b); }
+
 struct Corners {
   const grid::Sample &a, &b, &c, &d;
   Corners(const grid::GridFrame& g, const grid::Cell& cell)
@@ -109,18 +111,19 @@ void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::
   const Corners q(g, cell);
   const int32_t texture = q.a.texture;
   fillGroups(g, box, image, [&](const Weights& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
-    alignas(32) float u[L], v[L], texR[L] = {}, texG[L] = {}, texB[L] = {};
-    q.blend(k, [](const grid::Sample& s) { return s.u; }).copy_to(u, stdx::element_aligned);
-    q.blend(k, [](const grid::Sample& s) { return s.v; }).copy_to(v, stdx::element_aligned);
-    textures.sampleMany(texture, u, v, n, texR, texG, texB);
-    auto channel = [&](const float* t, auto pick) PAPRSEK_SIMD_INLINE_LAMBDA {
-      const V m = q.blend(k, [&](const grid::Sample& s) { return pick(s.modulate); });
-      const V add = q.blend(k, [&](const grid::Sample& s) { return pick(s.add); });
-      return V(t, stdx::element_aligned) * m + add;
+    const V u = q.blend(k, [](const grid::Sample& s) { return s.u; });
+    const V v = q.blend(k, [](const grid::Sample& s) { return s.v; });
+    Vec2 uv[L];
+    for (int i = 0; i < n; ++i) uv[i] = {u[i], v[i]};
+    Color texel[L] = {};
+    textures.sampleMany(texture, uv, n, texel);
+    auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
+      const V t([&](int i) { return texel[i][a]; });
+      const V m = q.blend(k, [&](const grid::Sample& s) { return component(s.modulate, a); });
+      const V add = q.blend(k, [&](const grid::Sample& s) { return component(s.add, a); });
+      return t * m + add;
     };
-    return pixelWords(channel(texR, [](const grid::Rgb& c) { return c.r; }),
-                      channel(texG, [](const grid::Rgb& c) { return c.g; }),
-                      channel(texB, [](const grid::Rgb& c) { return c.b; }));
+    return pixelWords(channel(0), channel(1), channel(2));
   });
 }
 

@@ -1,7 +1,5 @@
 #include "render/subsample/texture_table.h"
 
-#include <algorithm>
-
 namespace paprsek {
 
 TextureTable::TextureTable(const Scene& scene) {
@@ -18,19 +16,8 @@ int32_t TextureTable::id(const Material& m) const {
   return it == ids_.end() ? -1 : it->second;
 }
 
-void TextureTable::sampleMany(int32_t id, const float* u, const float* v, int n, float* r, float* g,
-                              float* b) const {
-  constexpr int kBatch = 16;
-  Vec2 uv[kBatch];
-  Color c[kBatch];
-  const Texture& t = *textures_[size_t(id)];
-  for (int first = 0; first < n; first += kBatch) {
-    const int count = std::min(kBatch, n - first);
-    for (int i = 0; i < count; ++i) uv[i] = {u[first + i], v[first + i]};
-    t.sampleMany(uv, count, c);
-    for (int i = 0; i < count; ++i)
-      r[first + i] = c[i].x, g[first + i] = c[i].y, b[first + i] = c[i].z;
-  }
+void TextureTable::sampleMany(int32_t id, const Vec2* uv, int n, Color* out) const {
+  textures_[size_t(id)]->sampleMany(uv, n, out);
 }
 
 grid::Rgb TextureTable::sample(int32_t id, float u, float v) const {

@@ -18,9 +18,8 @@ class TextureTable final : public grid::TextureSource {
   /// The texture's index, or -1 for an untextured material.
   int32_t id(const Material& m) const;
   grid::Rgb sample(int32_t id, float u, float v) const override;
-  /// sample() at (u[i], v[i]) for i < n, into r[i], g[i], b[i].
-  void sampleMany(int32_t id, const float* u, const float* v, int n, float* r, float* g,
-                  float* b) const;
+  /// The texture's Texture::sampleMany.
+  void sampleMany(int32_t id, const Vec2* uv, int n, Color* out) const;
   /// The textures by id.
   const std::vector<const Texture*>& textures() const { return textures_; }
 
