@@ -40,8 +40,8 @@ struct SubsampleSettings {
   // every such cell, as the thesis did. Where the corners saw different
   // objects but about the same colour (a reflection's far boundary, a wall
   // behind a wall), tracing the cell's pixels changes little: on scene 2
-  // at 1280x720, 80x60, 0.2 takes the frame's instructions from 144M to
-  // 63M for a picture still 43.8 dB from full quality (docs/GRID.md, "Leaves").
+  // at 1280x720, 80x60, 0.2 takes the frame's instructions from 139M to
+  // 62M for a picture still 43.8 dB from full quality (docs/GRID.md, "Leaves").
   float edgeContrast = 0.2f;
 
   std::optional<std::string> validate() const;
