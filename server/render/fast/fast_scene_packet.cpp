@@ -60,6 +60,15 @@ vmask<N> slotTest(const Part& part, uint32_t index, bool pre, const RayPacket<N>
   return fast::primitiveTest(part.bounded[index], pre, r, lanes, c, t, u, v);
 }
 
+/// slotTest for shadow rays: the lanes the primitive blocks.
+template <int N>
+vmask<N> slotBlocks(const Part& part, uint32_t index, bool pre, const RayPacket<N>& r,
+                    vmask<N> lanes, TraceCounters& c) {
+  if (part.packed[index].kind != fast::PackedPrimitive::Other)
+    return fast::packedBlocks(part.packed[index], pre, r, lanes, c);
+  return fast::primitiveBlocks(part.bounded[index], pre, r, lanes, c);
+}
+
 }  // namespace
 
 template <int N>
@@ -106,14 +115,13 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
   if (stdx::none_of(active)) return blocked;
   // Any hit blocks: the tests neither shorten nor record, so the packet
   // is tested as given.
-  vfloat<N> t(0.0f), u(0.0f), v(0.0f);
   auto record = [&](vmask<N> h, int32_t id) {
     if (stdx::none_of(h)) return;
     blocked = blocked || h;
     if (blocker) *blocker = id;
   };
   auto test = [&](const fast::Primitive& p, int32_t id, vmask<N> lanes) {
-    record(fast::primitiveTest(p, pre, r, lanes && !blocked, c, t, u, v), id);
+    record(fast::primitiveBlocks(p, pre, r, lanes && !blocked, c), id);
   };
   auto done = [&](vmask<N> lanes) { return stdx::all_of(blocked || !lanes); };
   // Shadow cache (thesis 3.1.5): the last occluder first; neighbouring
@@ -150,7 +158,7 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
     const RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
     forEachLeaf(part, walked, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
       for (uint32_t index : prims) {
-        record(slotTest(part, index, pre, walked, reach && !blocked, c, t, u, v),
+        record(slotBlocks(part, index, pre, walked, reach && !blocked, c),
                fast::primitiveId(pi, false, index));
         if (done(reach)) break;
       }

@@ -2,6 +2,8 @@
 // SIMD kernels: one primitive against every lane of a packet (thesis 3.1.6,
 // "4 rays against one object"), with the same formulas as the scalar ones.
 
+#include <limits>
+
 #include "render/fast/kernels.h"
 #include "render/fast/ray_packet.h"
 
@@ -42,6 +44,31 @@ PAPRSEK_SIMD_INLINE vmask<N> sphereHits(const RayPacket<N>& r, Vec3 center, floa
   where(disc == 0, t0) = -b / a;
   where(disc == 0, t1) = t0;
   return nearestRoot(r, hit, t0, t1, t);
+}
+
+/// The lanes whose segment (tMin, tMax) crosses the sphere's surface: the
+/// lanes sphereHits finds, for shadow rays, which need no distance, so
+/// without its square root and two of its three divisions. g(t) = |o + t d
+/// - center|^2 - radius2 has a root between the segment's ends when its
+/// sign differs there, or, both ends outside, when the closest approach
+/// lies between them and within the radius.
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> sphereCrossed(const RayPacket<N>& r, Vec3 center, float radius2) {
+  const vfloat<N> ocx = r.ox - center.x, ocy = r.oy - center.y, ocz = r.oz - center.z;
+  const vfloat<N> a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
+  const vfloat<N> b = ocx * r.dx + ocy * r.dy + ocz * r.dz;
+  const vfloat<N> s = b / a;  // the closest approach is at t = -s
+  const vfloat<N> lx = ocx - r.dx * s, ly = ocy - r.dy * s, lz = ocz - r.dz * s;
+  const vmask<N> near = lx * lx + ly * ly + lz * lz <= radius2;  // sphereHits's disc >= 0
+  if (stdx::none_of(near)) return near;
+  auto outside = [&](const vfloat<N>& t) PAPRSEK_SIMD_INLINE_LAMBDA {
+    const vfloat<N> qx = ocx + r.dx * t, qy = ocy + r.dy * t, qz = ocz + r.dz * t;
+    return qx * qx + qy * qy + qz * qz > radius2;
+  };
+  const vmask<N> first = outside(r.tMin);
+  const vmask<N> last = outside(r.tMax) || r.tMax == std::numeric_limits<float>::infinity();
+  const vfloat<N> closest = -s;
+  return near && ((first != last) || (first && last && closest > r.tMin && closest < r.tMax));
 }
 
 template <int N>
@@ -139,6 +166,19 @@ PAPRSEK_SIMD_INLINE vmask<N> packedTest(const PackedPrimitive& p, bool pre, cons
   return active && packedHits(p, pre, r, t, u, v);
 }
 
+/// The lanes of `active` whose segments a packed sphere or triangle blocks
+/// (shadow rays); `pre` as for packedHits.
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> packedBlocks(const PackedPrimitive& p, bool pre, const RayPacket<N>& r,
+                                          vmask<N> active, TraceCounters& c) {
+  if (p.kind != PackedPrimitive::Sphere) {
+    vfloat<N> t(0.0f), u(0.0f), v(0.0f);
+    return packedTest(p, pre, r, active, c, t, u, v);
+  }
+  c.intersectionTests += uint64_t(stdx::popcount(active));
+  return active && sphereCrossed(r, p.a, pre ? p.e1.y : p.e1.x * p.e1.x);
+}
+
 /// testPacket for a packed sphere or triangle.
 template <int N>
 PAPRSEK_SIMD_FLATTEN vmask<N> testPacked(const PackedPrimitive& p, bool pre, int32_t id,
@@ -178,6 +218,18 @@ PAPRSEK_SIMD_INLINE vmask<N> primitiveTest(const Primitive& p, bool pre, const R
   }
   c.intersectionTests += uint64_t(stdx::popcount(active));
   return hit;
+}
+
+/// The lanes of `active` whose segments the primitive blocks (shadow rays).
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> primitiveBlocks(const Primitive& p, bool pre, const RayPacket<N>& r,
+                                             vmask<N> active, TraceCounters& c) {
+  if (p.kind != Kind::Sphere) {
+    vfloat<N> t(0.0f), u(0.0f), v(0.0f);
+    return primitiveTest(p, pre, r, active, c, t, u, v);
+  }
+  c.intersectionTests += uint64_t(stdx::popcount(active));
+  return active && sphereCrossed(r, p.a, pre ? p.b.z : p.b.x * p.b.x);
 }
 
 /// Tests one primitive against the active lanes, keeping nearer hits;
