@@ -5,8 +5,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "render/simd/lanes.h"
+
 namespace paprsek {
 namespace {
+
+constexpr int kLanes = kNativeLanes;
+using Lanes = vfloat<kLanes>;
+using IntLanes = vint<kLanes>;
 
 int wrapIndex(int i, int n) {
   // The samplers' indices lie within one period of [0, n) (their
@@ -31,6 +37,13 @@ ImageTexture::ImageTexture(std::shared_ptr<const Image8> image, WrapMode wrap, F
   if (!image_ || image_->width <= 0 || image_->height <= 0 ||
       image_->pixels.size() != size_t(image_->width) * size_t(image_->height) * 3)
     throw std::invalid_argument("image texture: empty or inconsistent image");
+  const int w = image_->width, h = image_->height;
+  words_.resize(size_t(w) * size_t(h));
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const uint8_t* p = image_->at(i, h - 1 - j);
+      words_[size_t(j) * size_t(w) + size_t(i)] = p[0] | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16;
+    }
 }
 
 Color ImageTexture::texel(int i, int j) const {
@@ -57,8 +70,64 @@ Color ImageTexture::sample(Vec2 uv) const {
   return lerp(bottom, top, fy);
 }
 
+namespace {
+
+/// reduce(), lane by lane.
+Lanes reduceLanes(Lanes t, WrapMode wrap) {
+  where(!stdx::isfinite(t), t) = 0.0f;
+  return wrap == WrapMode::Repeat ? t - stdx::floor(t) : vclamp(t, Lanes(0.0f), Lanes(1.0f));
+}
+
+/// Texel index i (and i + 1) for coordinates reduced to [0, 1]: they lie
+/// in [-1, n], where texel() wraps or clamps them.
+IntLanes wrapLanes(IntLanes i, int n, WrapMode wrap) {
+  if (wrap == WrapMode::Clamp) return stdx::clamp(i, IntLanes(0), IntLanes(n - 1));
+  where(i < 0, i) += n;
+  where(i >= n, i) -= n;
+  return i;
+}
+
+/// One channel (at `shift`) of the words, as kByteToUnit gives it.
+Lanes channel(const IntLanes& words, int shift) {
+  return stdx::static_simd_cast<Lanes>((words >> shift) & 0xff) / 255.0f;
+}
+
+}  // namespace
+
+void ImageTexture::sampleLanes(const Vec2* uv, Color* out) const {
+  const int w = image_->width, h = image_->height;
+  alignas(32) float us[kLanes], vs[kLanes];
+  for (int k = 0; k < kLanes; ++k) us[k] = uv[k].x, vs[k] = uv[k].y;
+  const Lanes x = reduceLanes(Lanes(us, stdx::element_aligned), wrap_) * float(w) - 0.5f;
+  const Lanes y = reduceLanes(Lanes(vs, stdx::element_aligned), wrap_) * float(h) - 0.5f;
+  const Lanes x0 = stdx::floor(x), y0 = stdx::floor(y);
+  const Lanes fx = x - x0, fy = y - y0;
+  const IntLanes i = stdx::static_simd_cast<IntLanes>(x0), j = stdx::static_simd_cast<IntLanes>(y0);
+  const IntLanes i0 = wrapLanes(i, w, wrap_), i1 = wrapLanes(i + 1, w, wrap_);
+  const IntLanes r0 = wrapLanes(j, h, wrap_) * w, r1 = wrapLanes(j + 1, h, wrap_) * w;
+  // The four texels' words, gathered lane by lane (the compiler's gathers).
+  const uint32_t* texels = words_.data();
+  const IntLanes ids[4] = {r0 + i0, r0 + i1, r1 + i0, r1 + i1};
+  IntLanes words[4];
+  for (int t = 0; t < 4; ++t)
+    words[t] = IntLanes([&](auto k) { return int32_t(texels[ids[t][k]]); });
+  Lanes result[3];
+  for (int c = 0; c < 3; ++c) {
+    const int shift = 8 * c;
+    const Lanes t00 = channel(words[0], shift), t10 = channel(words[1], shift);
+    const Lanes t01 = channel(words[2], shift), t11 = channel(words[3], shift);
+    // lerp(lerp(t00, t10, fx), lerp(t01, t11, fx), fy), as sample() rounds it.
+    const Lanes bottom = t00 + (t10 - t00) * fx, top = t01 + (t11 - t01) * fx;
+    result[c] = bottom + (top - bottom) * fy;
+  }
+  for (int k = 0; k < kLanes; ++k) out[k] = {result[0][k], result[1][k], result[2][k]};
+}
+
 void ImageTexture::sampleMany(const Vec2* uv, int n, Color* out) const {
-  sampleEach(*this, uv, n, out);
+  int k = 0;
+  if (filter_ == Filter::Bilinear)
+    for (; k + kLanes <= n; k += kLanes) sampleLanes(uv + k, out + k);
+  for (; k < n; ++k) out[k] = sample(uv[k]);
 }
 
 }  // namespace paprsek

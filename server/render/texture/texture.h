@@ -50,9 +50,14 @@ class ImageTexture final : public Texture {
 
  private:
   Color texel(int i, int j) const;  // j counted from the bottom row, wrapped or clamped
+  /// sample() at kLanes points at once, bilinear filter only.
+  void sampleLanes(const Vec2* uv, Color* out) const;
   std::shared_ptr<const Image8> image_;
   WrapMode wrap_;
   Filter filter_;
+  // The texels as 32-bit words (r | g << 8 | b << 16), rows bottom first,
+  // for SIMD gathers.
+  std::vector<uint32_t> words_;
 };
 
 /// Squares of two colours, `checks` squares per unit of u and of v.

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <random>
 #include <stdexcept>
+#include <vector>
 
 namespace paprsek {
 namespace {
@@ -145,6 +148,31 @@ TEST(Texture, SampleManyEqualsSampleOnEveryTexture) {
     Color many[40];
     t->sampleMany(uv, 40, many);
     for (int i = 0; i < 40; ++i) EXPECT_EQ(many[i], t->sample(uv[i])) << i;
+  }
+}
+
+// The SIMD lanes of a bitmap's sampleMany against sample(): every wrap, a
+// bitmap neither square nor a power of two, points far outside the unit
+// square, on texel centres and edges, non-finite, and batches that leave
+// lanes over.
+TEST(ImageTexture, SampleManyEqualsSampleExactly) {
+  auto image = std::make_shared<Image8>(37, 23);
+  std::mt19937 rng(3);
+  for (uint8_t& b : image->pixels) b = uint8_t(rng());
+  std::uniform_real_distribution<float> wide(-5, 5), unit(0, 1);
+  std::vector<Vec2> uv;
+  for (int i = 0; i < 997; ++i) uv.push_back({wide(rng), wide(rng)});
+  for (int i = 0; i <= 37; ++i) uv.push_back({(float(i) + 0.5f) / 37, float(i % 24) / 23});
+  const float inf = std::numeric_limits<float>::infinity();
+  for (float odd : {0.0f, 1.0f, -0.0f, inf, -inf, std::nanf(""), 1e30f, -1e-30f})
+    uv.push_back({odd, unit(rng)}), uv.push_back({unit(rng), odd});
+  for (WrapMode wrap : {WrapMode::Repeat, WrapMode::Clamp}) {
+    const ImageTexture t(image, wrap);
+    for (int n : {int(uv.size()), 7, 9}) {
+      std::vector<Color> many(static_cast<size_t>(n));
+      t.sampleMany(uv.data(), n, many.data());
+      for (int i = 0; i < n; ++i) ASSERT_EQ(many[size_t(i)], t.sample(uv[size_t(i)])) << i;
+    }
   }
 }
 
