@@ -11,6 +11,10 @@
 
 namespace paprsek {
 
+// The boxes stay full floats: quantised to 8 bits on a grid of the node's
+// box (two cache lines a node instead of four) they made the 1M-triangle
+// knot's single rays about a fifth slower and its packets no faster on the
+// development machine; the decoding costs more than the memory saved.
 struct alignas(64) WideNode {
   static constexpr int kWidth = 8;
   // Child boxes; unused slots hold an empty box (lo = +inf, hi = -inf).
