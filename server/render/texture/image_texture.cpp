@@ -96,7 +96,7 @@ Lanes channel(const IntLanes& words, int shift) {
 
 void ImageTexture::sampleLanes(const Vec2* uv, Color* out) const {
   const int w = image_->width, h = image_->height;
-  alignas(32) float us[kLanes], vs[kLanes];
+  float us[kLanes], vs[kLanes];
   for (int k = 0; k < kLanes; ++k) us[k] = uv[k].x, vs[k] = uv[k].y;
   const Lanes x = reduceLanes(Lanes(us, stdx::element_aligned), wrap_) * float(w) - 0.5f;
   const Lanes y = reduceLanes(Lanes(vs, stdx::element_aligned), wrap_) * float(h) - 0.5f;
@@ -105,7 +105,7 @@ void ImageTexture::sampleLanes(const Vec2* uv, Color* out) const {
   const IntLanes i = stdx::static_simd_cast<IntLanes>(x0), j = stdx::static_simd_cast<IntLanes>(y0);
   const IntLanes i0 = wrapLanes(i, w, wrap_), i1 = wrapLanes(i + 1, w, wrap_);
   const IntLanes r0 = wrapLanes(j, h, wrap_) * w, r1 = wrapLanes(j + 1, h, wrap_) * w;
-  // The four texels' words, gathered lane by lane (the compiler's gathers).
+  // The four texels' words, gathered lane by lane.
   const uint32_t* texels = words_.data();
   const IntLanes ids[4] = {r0 + i0, r0 + i1, r1 + i0, r1 + i1};
   IntLanes words[4];
