@@ -22,6 +22,26 @@ struct alignas(32) BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32);
 
+/// The slots [first, first + count) of one leaf, as a walk hands them to
+/// its caller: positions in order(), which are the primitives' own indices
+/// once the caller has renumbered the structure into leaf order (so that a
+/// walk reads no index array on its way to the primitives).
+/// (A plain range: clang before 16 cannot compile libstdc++ 12's
+/// iota_view.)
+struct LeafSlots {
+  struct Iterator {
+    uint32_t slot;
+    uint32_t operator*() const { return slot; }
+    Iterator& operator++() { return ++slot, *this; }
+    bool operator==(const Iterator&) const = default;
+  };
+  uint32_t first = 0, count = 0;
+  Iterator begin() const { return {first}; }
+  Iterator end() const { return {first + count}; }
+};
+
+inline LeafSlots leafSlots(uint32_t first, uint32_t count) { return {first, count}; }
+
 struct BvhOptions {
   int maxLeafSize = 4;
   int bins = 16;

@@ -63,7 +63,7 @@ PAPRSEK_SIMD_FLATTEN void bvhTraversePacket(const Bvh& bvh, const SlabPacket<N>&
     vmask<N> reach = active && slabHit(n, p, tMin, tMax);
     if (stdx::none_of(reach)) continue;
     if (n.isLeaf()) {
-      active = active && !leaf(bvh.order().subspan(n.offset, n.count), reach);
+      active = active && !leaf(leafSlots(n.offset, n.count), reach);
       if (stdx::none_of(active)) return;
       continue;
     }

@@ -187,7 +187,7 @@ PAPRSEK_SIMD_FLATTEN void wideTraversePacket(const WideBvh& bvh, const SlabPacke
       expand(n.child[e.slot]);
       continue;
     }
-    active = active && !leaf(bvh.order().subspan(n.child[e.slot], n.count[e.slot]), reach);
+    active = active && !leaf(leafSlots(n.child[e.slot], n.count[e.slot]), reach);
     if (stdx::none_of(active)) return;
     far = detail::laneMax<N>(tMax, active);
   }

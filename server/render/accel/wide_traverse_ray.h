@@ -67,7 +67,7 @@ PAPRSEK_SIMD_FLATTEN void wideTraverseRay(const WideBvh& bvh, const Ray& ray, fl
     const WideNode& n = nodes[e.node];
     if (n.count[e.slot] == 0) {
       expand(n.child[e.slot]);
-    } else if (leaf(bvh.order().subspan(n.child[e.slot], n.count[e.slot]), tMax)) {
+    } else if (leaf(leafSlots(n.child[e.slot], n.count[e.slot]), tMax)) {
       return;
     }
   }

@@ -86,7 +86,7 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
       intersectLanes(r, active, pi, c);
       continue;
     }
-    forEachLeaf(part, r, active, [&](std::span<const uint32_t> prims, vmask<N> reach) {
+    forEachLeaf(part, r, active, [&](LeafSlots prims, vmask<N> reach) {
       for (uint32_t index : prims) {
         vfloat<N> t(0.0f), u(0.0f), v(0.0f);
         const vmask<N> hit = slotTest(part, index, pre, r, reach, c, t, u, v);
@@ -156,7 +156,7 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
     }
     if (!fromEnds && !part.testWhole) fromEnds = fromCloserEnds(r, open, reversed);
     const RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
-    forEachLeaf(part, walked, open, [&](std::span<const uint32_t> prims, vmask<N> reach) {
+    forEachLeaf(part, walked, open, [&](LeafSlots prims, vmask<N> reach) {
       for (uint32_t index : prims) {
         record(slotBlocks(part, index, pre, walked, reach && !blocked, c),
                fast::primitiveId(pi, false, index));

@@ -95,7 +95,7 @@ void FastScene::intersectPrimary(RayPacket<N>& r, vmask<N> active, const Primary
       intersectLanes(r, active, pi, c);
       continue;
     }
-    auto leaf = [&](std::span<const uint32_t> prims, vmask<N> reach) {
+    auto leaf = [&](LeafSlots prims, vmask<N> reach) {
       for (uint32_t index : prims) test.bounded(part, pi, index, r, reach);
       return vmask<N>(false);
     };

@@ -12,6 +12,8 @@ namespace {
 using fast::Part;
 using fast::Primitive;
 
+/// leaf(prims, tMax) gets the primitives' indices: a BVH leaf's slots (the
+/// part is in leaf order) or a KD-tree leaf's references.
 template <class LeafFn>
 void traverse(const Part& part, const Ray& ray, float tMin, float& tMax, LeafFn&& leaf) {
   if (part.accel == AccelKind::Bvh)
@@ -27,7 +29,7 @@ bool FastScene::intersectPart(int pi, const Ray& ray, float tMin, PrimHit& hit,
   const Part& part = *impl_->parts[pi];
   bool found = false;
   float tMax = hit.t;
-  traverse(part, ray, tMin, tMax, [&](std::span<const uint32_t> prims, float& limit) {
+  traverse(part, ray, tMin, tMax, [&](auto prims, float& limit) {
     for (uint32_t index : prims)
       found |= fast::testPrimitive(part.bounded[index], fast::primitiveId(pi, false, index), ray,
                                    tMin, hit, c);
@@ -42,7 +44,7 @@ bool FastScene::occludedPart(int pi, const Ray& ray, float tMin, float tMax,
   const Part& part = *impl_->parts[pi];
   bool hit = false;
   float limit = tMax;
-  traverse(part, ray, tMin, limit, [&](std::span<const uint32_t> prims, float&) {
+  traverse(part, ray, tMin, limit, [&](auto prims, float&) {
     for (uint32_t index : prims)
       if (fast::occludesPrimitive(part.bounded[index], ray, tMin, tMax, c)) return hit = true;
     return false;

@@ -2,7 +2,6 @@
 // The packet walk shared by FastScene's packet queries: the leaves of one
 // part that a packet's active lanes reach.
 
-#include <array>
 #include <utility>
 
 #include "render/accel/bvh_traverse.h"
@@ -20,13 +19,6 @@ SlabPacket<N> slabPacket(const RayPacket<N>& r, vmask<N> active) {
   return p;
 }
 
-/// 0, 1, ... kTestWholeLimit - 1: the slots of a part tested whole.
-constexpr std::array<uint32_t, kTestWholeLimit> kFirstIndices = [] {
-  std::array<uint32_t, kTestWholeLimit> a{};
-  for (uint32_t i = 0; i < a.size(); ++i) a[i] = i;
-  return a;
-}();
-
 /// Prefetches the caller's leaf data of slots [first, first + count), an
 /// array in leaf order.
 template <class T>
@@ -38,7 +30,8 @@ struct PrefetchSlots {
   }
 };
 
-/// Runs `leaf(slots, reach)` over the leaves the active lanes reach: all
+/// Runs `leaf(slots, reach)` over the leaves the active lanes reach (the
+/// parts are in leaf order: the slots are the primitives' indices): all
 /// primitives at once in a part tested whole, else the wide BVH when the
 /// lanes' directions agree in sign (primary and shadow packets), else the
 /// binary one. The KD-tree has no packet walk: its lanes go one by one.
@@ -47,7 +40,7 @@ template <int N, class LeafFn, class PrefetchFn>
 void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafFn&& leaf,
                  PrefetchFn&& prefetch) {
   if (part.testWhole) {
-    if (!part.bounded.empty()) leaf(std::span(kFirstIndices.data(), part.bounded.size()), active);
+    if (!part.bounded.empty()) leaf(leafSlots(0, uint32_t(part.bounded.size())), active);
     return;
   }
   const SlabPacket<N> p = slabPacket(r, active);

@@ -135,18 +135,18 @@ int walk(const Spheres& s, const WideBvh& wide, RayPacket<kLanes>& r, vmask<kLan
   coherent = packetInterval(p, r.tMin, active, f);
   if (!coherent) return 0;
   int leaves = 0;
-  wideTraversePacket(wide, p, f, r.tMin, r.tMax, active,
-                     [&](std::span<const uint32_t> prims, vmask<kLanes> reach) {
-                       ++leaves;
-                       for (int lane = 0; lane < kLanes; ++lane) {
-                         if (!reach[lane]) continue;
-                         for (uint32_t i : prims)
-                           r.tMax[lane] = std::min(float(r.tMax[lane]),
-                                                   sphereT(s.centers[i], s.radii[i], r.ray(lane),
-                                                           r.tMin[lane], r.tMax[lane]));
-                       }
-                       return vmask<kLanes>(false);
-                     });
+  wideTraversePacket(wide, p, f, r.tMin, r.tMax, active, [&](LeafSlots slots, vmask<kLanes> reach) {
+    ++leaves;
+    for (int lane = 0; lane < kLanes; ++lane) {
+      if (!reach[lane]) continue;
+      for (uint32_t slot : slots) {
+        const uint32_t i = wide.order()[slot];
+        r.tMax[lane] = std::min(float(r.tMax[lane]), sphereT(s.centers[i], s.radii[i], r.ray(lane),
+                                                             r.tMin[lane], r.tMax[lane]));
+      }
+    }
+    return vmask<kLanes>(false);
+  });
   return leaves;
 }
 
@@ -211,7 +211,7 @@ TEST(WidePacketWalk, AnyHitLanesRetire) {
   int calls = 0;
   // Every lane finishes at its first leaf: the walk ends after one call.
   wideTraversePacket(wide, p, f, r.tMin, r.tMax, all,
-                     [&](std::span<const uint32_t>, vmask<kLanes>) { return ++calls, all; });
+                     [&](LeafSlots, vmask<kLanes>) { return ++calls, all; });
   EXPECT_EQ(calls, 1);
 }
 
@@ -224,10 +224,12 @@ namespace {
 /// The single-ray walk's nearest hit and the leaves it visited.
 float walkRay(const Spheres& s, const WideBvh& wide, const Ray& ray, int& leaves) {
   float tMax = kInf;
-  wideTraverseRay(wide, ray, 0, tMax, [&](std::span<const uint32_t> prims, float& limit) {
+  wideTraverseRay(wide, ray, 0, tMax, [&](LeafSlots slots, float& limit) {
     ++leaves;
-    for (uint32_t i : prims)
+    for (uint32_t slot : slots) {
+      const uint32_t i = wide.order()[slot];
       limit = std::min(limit, sphereT(s.centers[i], s.radii[i], ray, 0, limit));
+    }
     return false;
   });
   return tMax;
@@ -269,8 +271,8 @@ TEST(WideRayWalk, ARayInTheFaceOfABoxReachesIt) {
   const Ray ray{{-50, s.centers[low].y, s.boxes[low].lo.z}, {1, 0, 0}};
   bool reached = false;
   float tMax = kInf;
-  wideTraverseRay(wide, ray, 0, tMax, [&](std::span<const uint32_t> prims, float&) {
-    reached |= std::find(prims.begin(), prims.end(), uint32_t(low)) != prims.end();
+  wideTraverseRay(wide, ray, 0, tMax, [&](LeafSlots slots, float&) {
+    for (uint32_t slot : slots) reached |= wide.order()[slot] == low;
     return false;
   });
   EXPECT_TRUE(reached);
@@ -282,7 +284,7 @@ TEST(WideRayWalk, StopsWhenTheLeafSaysSo) {
   const Ray ray{{-20, 0, 0}, {1, 0, 0}};
   int leaves = 0;
   float tMax = kInf;
-  wideTraverseRay(wide, ray, 0, tMax, [&](std::span<const uint32_t>, float&) {
+  wideTraverseRay(wide, ray, 0, tMax, [&](LeafSlots, float&) {
     ++leaves;
     return true;
   });
