@@ -6,6 +6,9 @@
 // lane, so a coherent packet pays for its walk about as much as one ray.
 
 #include <algorithm>
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -86,11 +89,17 @@ PAPRSEK_SIMD_INLINE WideLanes childEntries(const WideNode& n, const PacketInterv
   return tNear;
 }
 
-/// Bit k set when child k's entry `t[k]` is not a miss.
-PAPRSEK_SIMD_INLINE unsigned enteredSlots(const float* t) {
+/// Bit k set when child k's entry `t[k]` is not a miss: one compare and
+/// one move of the sign bits where the eight lanes fill an AVX register.
+PAPRSEK_SIMD_INLINE unsigned enteredSlots(const WideLanes& t) {
+#if defined(__AVX__)
+  const __m256 v = static_cast<__m256>(t);
+  return unsigned(_mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_set1_ps(kWideMiss), _CMP_NEQ_OQ)));
+#else
   unsigned bits = 0;
   for (int k = 0; k < WideNode::kWidth; ++k) bits |= unsigned(t[k] != kWideMiss) << k;
   return bits;
+#endif
 }
 
 /// A child waiting on a wide walk's stack: its node, its slot there and
@@ -156,12 +165,13 @@ PAPRSEK_SIMD_FLATTEN void wideTraversePacket(const WideBvh& bvh, const SlabPacke
   float far = detail::laneMax<N>(tMax, active);
   auto expand = [&](uint32_t index) {
     const WideNode& n = nodes[index];
+    const detail::WideLanes entries = detail::childEntries(n, f, far);
     alignas(32) float t[WideNode::kWidth];
-    detail::childEntries(n, f, far).copy_to(t, stdx::element_aligned);
+    entries.copy_to(t, stdx::element_aligned);
     const int first = top;
     // Only the children entered, without a branch per slot (unused slots
     // hold empty boxes, which every interval misses).
-    for (unsigned entered = detail::enteredSlots(t); entered != 0; entered &= entered - 1) {
+    for (unsigned entered = detail::enteredSlots(entries); entered != 0; entered &= entered - 1) {
       const uint32_t k = uint32_t(std::countr_zero(entered));
       if (n.count[k] == 0)
         detail::prefetchNode(nodes[n.child[k]]);

@@ -52,10 +52,11 @@ PAPRSEK_SIMD_FLATTEN void wideTraverseRay(const WideBvh& bvh, const Ray& ray, fl
   int top = 0;
   auto expand = [&](uint32_t index) {
     const WideNode& n = nodes[index];
+    const detail::WideLanes entries = detail::rayChildEntries(n, r, tMin, tMax);
     alignas(32) float t[WideNode::kWidth];
-    detail::rayChildEntries(n, r, tMin, tMax).copy_to(t, stdx::element_aligned);
+    entries.copy_to(t, stdx::element_aligned);
     const int first = top;
-    for (unsigned entered = detail::enteredSlots(t); entered != 0; entered &= entered - 1) {
+    for (unsigned entered = detail::enteredSlots(entries); entered != 0; entered &= entered - 1) {
       const uint32_t k = uint32_t(std::countr_zero(entered));
       detail::pushByEntry(stack, first, top, {index, k, t[k]});
     }
