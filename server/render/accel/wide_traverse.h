@@ -6,12 +6,12 @@
 // lane, so a coherent packet pays for its walk about as much as one ray.
 
 #include <algorithm>
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
 #include <bit>
 #include <cmath>
 #include <limits>
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 
 #include "render/accel/bvh_traverse.h"
 #include "render/accel/wide_bvh.h"

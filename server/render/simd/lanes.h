@@ -80,10 +80,10 @@ concept ChunkedFloats = requires(V v) {
 
 // Lane-wise minimum and maximum with stdx::min's and stdx::max's rules
 // (a < b ? a : b, a > b ? a : b; a NaN gives b). On 16-lane packets a
-// masked assignment (r = b; where(a < b, r) = a) turned each comparison
+// masked assignment (r = b; where(a < b, r) = a) turns each comparison
 // into a bit set and back before its blends, and stdx::min is a call per
-// chunk: this is 9 % fewer instructions than either in the walks of a
-// million spheres.
+// chunk: a 640x480 frame of a million spheres took 403M instructions the
+// first way, 366M the second and 308M this way.
 template <class V>
 PAPRSEK_SIMD_INLINE V vmin(const V& a, const V& b) {
   if constexpr (detail::ChunkedFloats<V>) {
