@@ -60,52 +60,55 @@ inline vmask<N> toFloatMask(const vimask<N>& m) {
 
 namespace detail {
 
-/// libstdc++ 12 keeps a fixed_size vector as a tuple of native chunks and
-/// leaves stdx::min and stdx::max on it as out-of-line calls per chunk,
-/// even in flattened functions; this applies f to the chunks' registers in
-/// place. Where the layout differs, the standard's operation is used.
-template <class Tuple, class F>
-PAPRSEK_SIMD_INLINE void chunkwise(Tuple& r, const Tuple& a, const Tuple& b, F f) {
-  r.first._M_data = f(a.first._M_data, b.first._M_data);
-  if constexpr (Tuple::_S_tuple_size > 1) chunkwise(r.second, a.second, b.second, f);
-}
-
+/// The chunks of a fixed_size vector, as libstdc++ 12 lays it out: a tuple
+/// of native registers (and, for odd sizes, scalars at the end).
 template <class V>
 concept ChunkedFloats = requires(V v) {
-  stdx::__data(v).first._M_data;
+  stdx::__data(v).first;
   stdx::__data(v).second;
 };
+
+template <class Tuple, class F>
+PAPRSEK_SIMD_INLINE void eachChunk(Tuple& r, const Tuple& a, const Tuple& b, F f) {
+  if constexpr (requires { r.first._M_data; })
+    r.first._M_data = f(a.first._M_data, b.first._M_data);
+  else
+    r.first = f(a.first, b.first);
+  if constexpr (Tuple::_S_tuple_size > 1) eachChunk(r.second, a.second, b.second, f);
+}
+
+/// f(a, b) lane-wise on the chunks' registers in place: libstdc++ 12
+/// leaves stdx::min and stdx::max on fixed_size vectors as an out-of-line
+/// call per chunk, even inside flattened functions.
+template <class V, class F>
+PAPRSEK_SIMD_INLINE V chunkwise(const V& a, const V& b, F f) {
+  V r;
+  eachChunk(stdx::__data(r), stdx::__data(a), stdx::__data(b), f);
+  return r;
+}
 
 }  // namespace detail
 
 // Lane-wise minimum and maximum with stdx::min's and stdx::max's rules
-// (a < b ? a : b, a > b ? a : b; a NaN gives b). On 16-lane packets a
-// masked assignment (r = b; where(a < b, r) = a) turns each comparison
-// into a bit set and back before its blends, and stdx::min is a call per
-// chunk: a 640x480 frame of a million spheres took 403M instructions the
-// first way, 366M the second and 308M this way.
+// (a < b ? a : b, a > b ? a : b; a NaN gives b); native vectors use those.
+// On 16-lane packets a masked assignment (r = b; where(a < b, r) = a)
+// turns each comparison into a bit set and back before its blends: in a
+// 640x480 frame of a million spheres stdx::min took 7 % fewer instructions
+// than that, and the chunks' registers 16 % fewer than stdx::min.
 template <class V>
 PAPRSEK_SIMD_INLINE V vmin(const V& a, const V& b) {
-  if constexpr (detail::ChunkedFloats<V>) {
-    V r;
-    detail::chunkwise(stdx::__data(r), stdx::__data(a), stdx::__data(b),
-                      [](auto x, auto y) { return x < y ? x : y; });
-    return r;
-  } else {
+  if constexpr (detail::ChunkedFloats<V>)
+    return detail::chunkwise(a, b, [](auto x, auto y) { return x < y ? x : y; });
+  else
     return stdx::min(a, b);
-  }
 }
 
 template <class V>
 PAPRSEK_SIMD_INLINE V vmax(const V& a, const V& b) {
-  if constexpr (detail::ChunkedFloats<V>) {
-    V r;
-    detail::chunkwise(stdx::__data(r), stdx::__data(a), stdx::__data(b),
-                      [](auto x, auto y) { return x > y ? x : y; });
-    return r;
-  } else {
+  if constexpr (detail::ChunkedFloats<V>)
+    return detail::chunkwise(a, b, [](auto x, auto y) { return x > y ? x : y; });
+  else
     return stdx::max(a, b);
-  }
 }
 
 /// stdx::clamp: vmin(hi, vmax(lo, v)).
