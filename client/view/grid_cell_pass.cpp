@@ -62,14 +62,26 @@ GridCellPass::GridCellPass()
       corner_(compile(shaders::cornerCells())),
       textured_(compile(shaders::texturedCells())) {
   glGenVertexArrays(1, &vertexArray_);
+  writeQuadIndices();
   cellTexture_ = bufferTexture(cells_, GL_RGBA32UI);
   colorTexture_ = bufferTexture(colors_, GL_RGBA32F);
   texturedTexture_ = bufferTexture(texturedSamples_, GL_RGBA32F);
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels_);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);
-  GLfloat pointSizes[2] = {1, 1};
-  glGetFloatv(GL_POINT_SIZE_RANGE, pointSizes);
-  largestPoint_ = std::max(1, int(pointSizes[1]));
+}
+
+void GridCellPass::writeQuadIndices() {
+  // Quad q of a draw is vertices 4q .. 4q + 3 (corners TL, TR, BL, BR) from
+  // the draw's base vertex: two triangles of one winding sharing the diagonal.
+  std::vector<uint32_t> indices(size_t(kQuadsPerDraw) * 6);
+  for (uint32_t q = 0; q < kQuadsPerDraw; ++q) {
+    const uint32_t v = q * 4, quad[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
+    std::copy(quad, quad + 6, indices.begin() + q * 6);
+  }
+  glBindVertexArray(vertexArray_);
+  quadIndices_.write(bytesOf(indices));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quadIndices_.id());  // recorded in the vertex array
+  glBindVertexArray(0);
 }
 
 GridCellPass::~GridCellPass() {
@@ -93,39 +105,17 @@ std::optional<std::string> GridCellPass::checkLimits(const grid::GridFrame& grid
 }
 
 void GridCellPass::upload(const GridDrawList& list) {
-  reserveQuads(list.cells.size());
   cells_.write(bytesOf(list.cells));
   colors_.write(bytesOf(list.colors));
   texturedSamples_.write(bytesOf(list.textured));
 }
 
-void GridCellPass::reserveQuads(size_t cells) {
-  if (cells <= quadCapacity_) return;
-  quadCapacity_ = std::max(cells, quadCapacity_ * 2);
-  // Cell c is vertices 4c .. 4c + 3 (corners TL, TR, BL, BR): two triangles
-  // whose last, provoking, vertices are both the cell's.
-  std::vector<uint32_t> indices(quadCapacity_ * 6);
-  for (uint32_t c = 0; c < quadCapacity_; ++c) {
-    const uint32_t v = c * 4, quad[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
-    std::copy(quad, quad + 6, indices.begin() + c * 6);
-  }
-  glBindVertexArray(vertexArray_);
-  quadIndices_.write(bytesOf(indices));
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quadIndices_.id());  // recorded in the vertex array
-  glBindVertexArray(0);
-}
-
-void GridCellPass::drawRun(const GlProgram& p, const CellRun& run) {
-  const GLint points = p.uniform("points");
-  if (run.points > 0) {
-    glUniform1i(points, GL_TRUE);
-    glDrawArrays(GL_POINTS, GLint(run.first), GLsizei(run.points));
-  }
-  if (run.count > run.points) {
-    glUniform1i(points, GL_FALSE);
+void GridCellPass::drawRun(const CellRun& run) {
+  for (uint32_t done = 0; done < run.count; done += kQuadsPerDraw) {
+    const uint32_t quads = std::min(kQuadsPerDraw, run.count - done);
     // The base vertex makes gl_VertexID count from the first quad's cell.
-    glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei((run.count - run.points) * 6), GL_UNSIGNED_INT,
-                             nullptr, GLint((run.first + run.points) * 4));
+    glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(quads * 6), GL_UNSIGNED_INT, nullptr,
+                             GLint((run.first + done) * 4));
   }
 }
 
@@ -137,7 +127,6 @@ void GridCellPass::use(const GlProgram& p, int width, int height) {
 
 void GridCellPass::draw(const GridDrawList& list, int width, int height,
                         const GridTextures& textures, uint16_t scene) {
-  glEnable(GL_PROGRAM_POINT_SIZE);
   glBindVertexArray(vertexArray_);
   bindTexture(kCellsUnit, GL_TEXTURE_BUFFER, cellTexture_);
   drawUntextured(list, width, height);
@@ -147,7 +136,6 @@ void GridCellPass::draw(const GridDrawList& list, int width, int height,
   bindTexture(kCellsUnit, GL_TEXTURE_BUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);
-  glDisable(GL_PROGRAM_POINT_SIZE);
 }
 
 void GridCellPass::drawUntextured(const GridDrawList& list, int width, int height) {
@@ -155,12 +143,12 @@ void GridCellPass::drawUntextured(const GridDrawList& list, int width, int heigh
   if (list.interpolated.count > 0) {
     use(interpolated_, width, height);
     glUniform1i(interpolated_.uniform("colors"), kSamplesUnit);
-    drawRun(interpolated_, list.interpolated);
+    drawRun(list.interpolated);
   }
   if (list.corner.count > 0) {
     use(corner_, width, height);
     glUniform1i(corner_.uniform("colors"), kSamplesUnit);
-    drawRun(corner_, list.corner);
+    drawRun(list.corner);
   }
 }
 
@@ -176,7 +164,7 @@ void GridCellPass::drawTextured(const GridDrawList& list, int width, int height,
     bindTexture(kImageUnit, GL_TEXTURE_2D, t->texture);
     glUniform1f(textured_.uniform("period"), t->period);
     glUniform1i(textured_.uniform("repeatWrap"), t->repeat);
-    drawRun(textured_, g.run);
+    drawRun(g.run);
   }
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 // Draws a grid's leaf cells, but the traced ones (traced_layer.h), into the
 // bound framebuffer of the traced size: the cell records and the samples as
-// texture buffers, and a point per cell (grid_shaders.h), or a quad of two
-// triangles from a shared index buffer for a cell larger than the GPU's
-// points: a draw per fill, with its own program, and per texture. One draw
-// of many primitives, not instances: software rasterisers pay per instance.
+// texture buffers, and a quad of two triangles per cell (grid_shaders.h)
+// from a shared index buffer: draws of many quads per fill, with its own
+// program, and per texture. Many primitives a draw, not instances: software
+// rasterisers pay per instance.
 
 #include <epoxy/gl.h>
 
@@ -40,6 +40,13 @@ class StreamBuffer {
 
 class GridCellPass {
  public:
+  /// Quads a draw holds at most. llvmpipe (Mesa 22) splits a draw into
+  /// segments of 1,024 indices and takes a segment's triangles in pairs as
+  /// rectangles only when it holds whole quads: 170 quads are 1,020
+  /// indices. As rectangles, scene 2's cells cost the rasteriser a third of
+  /// the instructions.
+  static constexpr uint32_t kQuadsPerDraw = 170;
+
   GridCellPass();
   ~GridCellPass();
   GridCellPass(const GridCellPass&) = delete;
@@ -48,8 +55,6 @@ class GridCellPass {
   /// Why `grid` cannot be drawn on this GPU (too many cells or samples for
   /// its limits), or nothing.
   std::optional<std::string> checkLimits(const grid::GridFrame& grid) const;
-  /// The longest cell side, in pixels, drawn as a point (buildDrawList).
-  int largestPoint() const { return largestPoint_; }
   /// Uploads the frame's cells and samples.
   void upload(const GridDrawList& list);
   /// Draws them into the bound framebuffer, whose viewport is the traced
@@ -58,8 +63,8 @@ class GridCellPass {
             uint16_t scene);
 
  private:
-  void reserveQuads(size_t cells);
-  void drawRun(const GlProgram& program, const CellRun& run);
+  void writeQuadIndices();
+  void drawRun(const CellRun& run);
   void use(const GlProgram& program, int width, int height);
   void drawUntextured(const GridDrawList& list, int width, int height);
   void drawTextured(const GridDrawList& list, int width, int height, const GridTextures& textures,
@@ -67,13 +72,11 @@ class GridCellPass {
 
   GlProgram interpolated_, corner_, textured_;
   GLuint vertexArray_ = 0;
-  StreamBuffer quadIndices_{GL_ELEMENT_ARRAY_BUFFER};
-  size_t quadCapacity_ = 0;  // cells the index buffer has quads for
+  StreamBuffer quadIndices_{GL_ELEMENT_ARRAY_BUFFER};  // kQuadsPerDraw quads
   StreamBuffer cells_{GL_TEXTURE_BUFFER}, colors_{GL_TEXTURE_BUFFER},
       texturedSamples_{GL_TEXTURE_BUFFER};
   GLuint cellTexture_ = 0, colorTexture_ = 0, texturedTexture_ = 0;  // views of them
   GLint maxBufferTexels_ = 0, maxTextureSize_ = 0;
-  int largestPoint_ = 1;
 };
 
 }  // namespace paprsek::client

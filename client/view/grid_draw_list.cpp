@@ -43,14 +43,10 @@ void packSamples(const GridFrame& grid, bool anyTextured, GridDrawList& list) {
   }
 }
 
-bool fitsPoint(const CellRecord& c, int largestPoint) {
-  return c.pixels[1] - c.pixels[0] <= largestPoint && c.pixels[3] - c.pixels[2] <= largestPoint;
-}
-
-/// Groups the textured cells by texture, those of a texture that fit a
-/// point first, each group in image order: a sort of one integer key per
-/// cell (texture, quad or point, index), cheaper than comparing records.
-void groupTextured(const GridFrame& grid, const std::vector<CellRecord>& cells, int largestPoint,
+/// Groups the textured cells by texture, each group in image order: a sort
+/// of one integer key per cell (texture, index), cheaper than comparing
+/// records.
+void groupTextured(const GridFrame& grid, const std::vector<CellRecord>& cells,
                    GridDrawList& list) {
   std::vector<uint64_t>& keys = list.textureKeys;
   keys.clear();
@@ -58,33 +54,27 @@ void groupTextured(const GridFrame& grid, const std::vector<CellRecord>& cells, 
     const CellRecord& c = cells[i];
     const auto texture =
         uint32_t(grid.samples[c.corners[grid::kTopLeft]].texture);  // validated >= 0
-    keys.push_back(uint64_t(texture) << 33 | uint64_t(!fitsPoint(c, largestPoint)) << 32 | i);
+    keys.push_back(uint64_t(texture) << 32 | i);
   }
   std::sort(keys.begin(), keys.end());
   for (uint64_t key : keys) {
-    const auto texture = int32_t(key >> 33);
+    const auto texture = int32_t(key >> 32);
     if (list.groups.empty() || list.groups.back().texture != texture)
-      list.groups.push_back({texture, {uint32_t(list.cells.size()), 0, 0}});
-    CellRun& run = list.groups.back().run;
-    ++run.count;
-    run.points += !(key >> 32 & 1);
+      list.groups.push_back({texture, {uint32_t(list.cells.size()), 0}});
+    ++list.groups.back().run.count;
     list.cells.push_back(cells[uint32_t(key)]);
   }
 }
 
-/// Appends `run`, the cells that fit a point first (few do not: std::partition
-/// moves only those, and needs no buffer).
-CellRun append(std::vector<CellRecord>& cells, std::vector<CellRecord>& run, int largestPoint) {
-  const auto quads = std::partition(
-      run.begin(), run.end(), [&](const CellRecord& c) { return fitsPoint(c, largestPoint); });
-  CellRun r{uint32_t(cells.size()), uint32_t(run.size()), uint32_t(quads - run.begin())};
+CellRun append(std::vector<CellRecord>& cells, const std::vector<CellRecord>& run) {
+  CellRun r{uint32_t(cells.size()), uint32_t(run.size())};
   cells.insert(cells.end(), run.begin(), run.end());
   return r;
 }
 
 }  // namespace
 
-void buildDrawList(const GridFrame& grid, GridDrawList& list, int largestPoint) {
+void buildDrawList(const GridFrame& grid, GridDrawList& list) {
   for (auto& run : list.byFill) run.clear();
   bool anyTextured = false;
   for (const Cell& cell : grid.cells) {
@@ -98,9 +88,9 @@ void buildDrawList(const GridFrame& grid, GridDrawList& list, int largestPoint) 
   list.cells.clear();
   list.groups.clear();
   list.cells.reserve(grid.cells.size());
-  list.interpolated = append(list.cells, list.byFill[int(CellFill::Interpolate)], largestPoint);
-  list.corner = append(list.cells, list.byFill[int(CellFill::Corner)], largestPoint);
-  groupTextured(grid, list.byFill[int(CellFill::Textured)], largestPoint, list);
+  list.interpolated = append(list.cells, list.byFill[int(CellFill::Interpolate)]);
+  list.corner = append(list.cells, list.byFill[int(CellFill::Corner)]);
+  groupTextured(grid, list.byFill[int(CellFill::Textured)], list);
   packSamples(grid, anyTextured, list);
   placeTracedPixels(grid, list.traced);
 }

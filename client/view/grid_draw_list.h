@@ -25,10 +25,9 @@ struct CellRecord {
 };
 static_assert(sizeof(CellRecord) == 48);
 
-/// Consecutive cells of `cells`: the first `points` drawn as points (their
-/// longer side within the GPU's largest point), the others as quads.
+/// Consecutive cells of `cells`.
 struct CellRun {
-  uint32_t first = 0, count = 0, points = 0;
+  uint32_t first = 0, count = 0;
 };
 
 /// Consecutive textured cells of one texture.
@@ -57,9 +56,8 @@ struct GridDrawList {
 };
 
 /// Fills `list` from a validated grid (decodeGrid validates), reusing its
-/// storage from frame to frame; `largestPoint`: the longest cell side, in
-/// pixels, that may be drawn as a point.
-void buildDrawList(const grid::GridFrame& grid, GridDrawList& list, int largestPoint);
+/// storage from frame to frame.
+void buildDrawList(const grid::GridFrame& grid, GridDrawList& list);
 
 /// The outlines drawCellOutlines paints (reconstruct.h), as rectangles:
 /// each leaf's top and left edges at the displayed scale, in cell order, so

@@ -64,7 +64,7 @@ void GridFrameView::present(const ReceivedFrame& frame, FrameCost& cost) {
   }
   cost.decodeMs = frame.decodeMs + msSince(start);
   start = Clock::now();
-  buildDrawList(*grid, list_, cells_.largestPoint());
+  buildDrawList(*grid, list_);
   cells_.upload(list_);
   grid_ = std::move(grid);
   scene_ = frame.info.sceneIndex;

@@ -3,112 +3,87 @@
 namespace paprsek::client::shaders {
 namespace {
 
-// Places the cell with image row 0 at GL's row 0: the target holds the
-// image top row first (offscreen_target.h), and gl_FragCoord is then the
-// pixel centre itself. A cell is one point (vertex c) when `points`, else a
-// quad of two triangles (vertices 4c .. 4c + 3): a software rasteriser sets
-// up, bins and scans a point once, a quad twice and along its diagonal. A
-// point is a square as wide as the cell's longer side from the cell's top
-// left corner, so that it meets the rasteriser's 4 x 4 blocks as the cell does,
-// unless its centre would leave the view (GL drops such a point): it then
-// ends short of the edge instead. The fragment stage discards what lies
-// outside the cell. The fragments get what the cell's shader passes, flat:
-// every vertex of a cell computes the same.
+// Places the cell with image row 0 at GL's row 0 (the target holds the
+// image top row first, offscreen_target.h): cell c is the quad of vertices
+// 4c .. 4c + 3 (corners TL, TR, BL, BR) over exactly its pixels. What the
+// fragment stage reads is interpolated, not flat, and each value depends
+// on x alone, on y alone or on neither, so it is exactly affine over the
+// quad: a software rasteriser (llvmpipe) then draws the two triangles as
+// one rectangle, with no edge functions and no diagonal, which it does for
+// no shader with a flat input. The blends are written so: a corner's `f`
+// is its fx, fy (as reconstruct.cpp computes them at pixel centres, here
+// at the cell's pixel edges), and the bilinear blend of corner values is
+// p + fy q, where p and q vary along x only.
 constexpr const char* kCellVertexCommon = R"(#version 330 core
 uniform usamplerBuffer cells;  // three texels per cell
 uniform vec2 imageSize;
-uniform bool points;
-flat out vec4 pixelBox;  // columns begin, rows begin, columns end, rows end
-flat out vec4 frame;     // x0, y0, 1 / width, 1 / height: the cell in image coordinates
 int cell;
-vec4 box() { return uintBitsToFloat(texelFetch(cells, cell * 3 + 1)); }  // x0, y0, width, height
+vec2 f;  // this corner's fx, fy
 uvec4 corners() { return texelFetch(cells, cell * 3 + 2); }  // sample indices TL TR BL BR
-// Reads the cell's record and places it: each main() begins with it.
-void placeCell() {
-  cell = points ? gl_VertexID : gl_VertexID >> 2;
+// Reads the cell's record and places this corner: each main() begins with it.
+void placeCorner() {
+  cell = gl_VertexID >> 2;
   uvec4 head = texelFetch(cells, cell * 3);  // columns begin | end << 16, rows likewise, fill
   vec2 lo = vec2(head.xy & 0xffffu), hi = vec2(head.xy >> 16);
-  vec2 p;
-  if (points) {
-    float side = max(hi.x - lo.x, hi.y - lo.y);
-    vec2 origin = min(lo, floor(imageSize - 0.5 * side - 0.5));
-    gl_PointSize = side;
-    p = origin + 0.5 * side;
-  } else {
-    p = mix(lo, hi, vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1)));
-  }
+  vec2 p = mix(lo, hi, vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1)));
   gl_Position = vec4(p / imageSize * 2.0 - 1.0, 0.0, 1.0);
-  pixelBox = vec4(lo, hi);
-  vec4 b = box();
-  frame = vec4(b.xy, 1.0 / b.zw);
+  vec4 box = uintBitsToFloat(texelFetch(cells, cell * 3 + 1));  // x0, y0, width, height
+  f = (p - box.xy) / box.zw;
 }
-// Corner values v00 (top left), v10, v01, v11 as the terms of
-// v00 + fx (v10 - v00) + fy ((v01 - v00) + fx (v11 - v10 - v01 + v00)),
-// the bilinear blend with the fewest operations per fragment.
-void bilinearTerms(vec3 v00, vec3 v10, vec3 v01, vec3 v11, out vec3 a, out vec3 b, out vec3 c,
-                   out vec3 d) {
-  a = v00, b = v10 - v00, c = v01 - v00, d = v11 - v10 - v01 + v00;
+// The bilinear blend of corner values v00 (top left), v10, v01, v11 as
+// p + fy q at this corner's fx.
+void bilinearRows(vec3 v00, vec3 v10, vec3 v01, vec3 v11, out vec3 p, out vec3 q) {
+  p = v00 + f.x * (v10 - v00);
+  q = (v01 - v00) + f.x * (v11 - v10 - v01 + v00);
 }
 )";
 
-// fx, fy at the pixel centre, from the cell's extent as reconstruct.cpp
-// computes it; the blend is the rule's algebraically, within a rounding of
-// it. stored() rounds as channelByte does, so that the framebuffer's
-// conversion to 8 bits adds no error of its own; it also clamps what lies
-// above 1, and nothing here is below 0 (colours and lighting are not).
+// stored() rounds as channelByte does, so that the framebuffer's conversion
+// to 8 bits adds no error of its own; it also clamps what lies above 1, and
+// nothing here is below 0 (colours and lighting are not).
 constexpr const char* kCellFragmentCommon = R"(#version 330 core
-flat in vec4 pixelBox;
-flat in vec4 frame;
 out vec4 color;
-// Also discards the fragments of a point that lie outside its cell.
-vec2 cellPosition() {
-  if (any(lessThan(gl_FragCoord.xy, pixelBox.xy)) || any(greaterThan(gl_FragCoord.xy, pixelBox.zw)))
-    discard;
-  return (gl_FragCoord.xy - frame.xy) * frame.zw;
-}
-vec3 blend(vec3 a, vec3 b, vec3 c, vec3 d, vec2 f) { return a + f.x * b + f.y * (c + f.x * d); }
-vec2 blend(vec4 ab, vec4 cd, vec2 f) { return ab.xy + f.x * ab.zw + f.y * (cd.xy + f.x * cd.zw); }
 vec4 stored(vec3 c) { return vec4(floor(c * 255.0 + 0.5) * (1.0 / 255.0), 1.0); }
 )";
 
-// Interpolate: the corner colours' bilinear terms.
+// Interpolate: the corner colours' blend.
 constexpr const char* kInterpolatedVertex = R"(
 uniform samplerBuffer colors;  // one texel per sample: r, g, b
-flat out vec3 a, b, c, d;
+noperspective out vec3 p, q;
+noperspective out float fy;
 vec3 colorOf(uint index) { return texelFetch(colors, int(index)).rgb; }
 void main() {
-  placeCell();
+  placeCorner();
   uvec4 k = corners();
-  bilinearTerms(colorOf(k.x), colorOf(k.y), colorOf(k.z), colorOf(k.w), a, b, c, d);
+  bilinearRows(colorOf(k.x), colorOf(k.y), colorOf(k.z), colorOf(k.w), p, q);
+  fy = f.y;
 })";
 
 constexpr const char* kInterpolatedFragment = R"(
-flat in vec3 a, b, c, d;
-void main() { color = stored(blend(a, b, c, d, cellPosition())); })";
+noperspective in vec3 p, q;
+noperspective in float fy;
+void main() { color = stored(p + fy * q); })";
 
 // Corner: the top-left corner's colour.
 constexpr const char* kCornerVertex = R"(
 uniform samplerBuffer colors;
-flat out vec3 c0;
+noperspective out vec3 c0;
 void main() {
-  placeCell();
+  placeCorner();
   c0 = texelFetch(colors, int(corners().x)).rgb;
 })";
 
 constexpr const char* kCornerFragment = R"(
-flat in vec3 c0;
-void main() {
-  cellPosition();
-  color = stored(c0);
-})";
+noperspective in vec3 c0;
+void main() { color = stored(c0); })";
 
-// Textured: the bilinear terms of the corners' texture coordinates (two
-// vec2 terms a vec4), modulating and additive colours.
+// Textured: the blends of the corners' texture coordinates (p and q of u, v
+// in one vec4), modulating and additive colours.
 constexpr const char* kTexturedVertex = R"(
 uniform samplerBuffer textured;  // two texels per sample: u, v, modulate; add
-flat out vec4 uvAB, uvCD;
-flat out vec3 mA, mB, mC, mD;
-flat out vec3 aA, aB, aC, aD;
+noperspective out vec4 uvRows;
+noperspective out vec3 modulateP, modulateQ, addP, addQ;
+noperspective out float fy;
 void fetch(uint index, out vec3 uv, out vec3 modulate, out vec3 add) {
   vec4 first = texelFetch(textured, int(index) * 2);
   vec4 second = texelFetch(textured, int(index) * 2 + 1);
@@ -117,37 +92,36 @@ void fetch(uint index, out vec3 uv, out vec3 modulate, out vec3 add) {
   add = second.yzw;
 }
 void main() {
-  placeCell();
+  placeCorner();
   uvec4 k = corners();
   vec3 t0, t1, t2, t3, m0, m1, m2, m3, a0, a1, a2, a3;
   fetch(k.x, t0, m0, a0);
   fetch(k.y, t1, m1, a1);
   fetch(k.z, t2, m2, a2);
   fetch(k.w, t3, m3, a3);
-  vec3 ta, tb, tc, td;
-  bilinearTerms(t0, t1, t2, t3, ta, tb, tc, td);
-  uvAB = vec4(ta.xy, tb.xy);
-  uvCD = vec4(tc.xy, td.xy);
-  bilinearTerms(m0, m1, m2, m3, mA, mB, mC, mD);
-  bilinearTerms(a0, a1, a2, a3, aA, aB, aC, aD);
+  vec3 uvP, uvQ;
+  bilinearRows(t0, t1, t2, t3, uvP, uvQ);
+  uvRows = vec4(uvP.xy, uvQ.xy);
+  bilinearRows(m0, m1, m2, m3, modulateP, modulateQ);
+  bilinearRows(a0, a1, a2, a3, addP, addQ);
+  fy = f.y;
 })";
 
 // The bitmap is uploaded bottom row first with GL_LINEAR and no mipmaps, so
 // the sampler's (u, v) is the rule's: v up, texel centres at half integers.
 constexpr const char* kTexturedFragment = R"(
-flat in vec4 uvAB, uvCD;
-flat in vec3 mA, mB, mC, mD;
-flat in vec3 aA, aB, aC, aD;
+noperspective in vec4 uvRows;
+noperspective in vec3 modulateP, modulateQ, addP, addQ;
+noperspective in float fy;
 uniform sampler2D bitmap;
 uniform float period;    // texture-space units the bitmap spans
 uniform bool repeatWrap;
 void main() {
-  vec2 f = cellPosition();
-  vec2 uv = blend(uvAB, uvCD, f) / period;
+  vec2 uv = (uvRows.xy + fy * uvRows.zw) / period;
   // Into [0, 1) first, as the CPU does: large coordinates keep their precision.
   if (repeatWrap) uv = uv - floor(uv);
   vec3 texel = textureLod(bitmap, uv, 0.0).rgb;
-  color = stored(texel * blend(mA, mB, mC, mD, f) + blend(aA, aB, aC, aD, f));
+  color = stored(texel * (modulateP + fy * modulateQ) + addP + fy * addQ);
 })";
 
 constexpr const char* kOutlineVertex = R"(#version 330 core

@@ -1,11 +1,10 @@
 #pragma once
 // The grid view's GLSL: the reconstruction rule of common/grid/reconstruct.h
-// on the GPU, a program per fill. No vertex attributes: cell c is vertex c,
-// drawn as a point, or vertices 4c .. 4c + 3, the corners of its quad (the
-// uniform `points` tells which); the vertex stage reads the cell's record
-// (grid_draw_list.h) and samples from texture buffers; the fragment stage
-// finds the pixel centre from gl_FragCoord, keeps the cell's pixels and
-// blends the corners there, as the CPU does to within a rounding.
+// on the GPU, a program per fill. No vertex attributes: cell c is vertices
+// 4c .. 4c + 3, the corners of its quad; the vertex stage reads the cell's
+// record (grid_draw_list.h) and samples from texture buffers and gives each
+// corner the terms of the cell's blends there; the fragment stage blends
+// the corners at the pixel centre, as the CPU does to within a rounding.
 
 #include <string>
 

@@ -19,6 +19,7 @@
 #include "grid/texture_bitmap.h"
 #include "grid_builder.h"
 #include "render/texture/image_io.h"
+#include "view/grid_cell_pass.h"
 #include "view/grid_frame_view.h"
 #include "view/screenshot.h"
 
@@ -133,10 +134,7 @@ TEST_F(GridView, EveryFillMatchesTheSoftwareReconstruction) {
                                          .splitChance = 0.7,
                                          .textures = 3,
                                          .seed = 8}},
-      // Points of cells more than twice as wide as tall would be centred
-      // below the image, which GL drops (Mesa's software rasteriser draws
-      // them anyway): they are placed to end at its edge instead, and must
-      // still cover their cells (squares ending a pixel short fail here).
+      // Cells more than twice as wide as tall along the image's edges.
       {"long cells at the edges", GridRecipe{.width = 320,
                                              .height = 24,
                                              .baseWidth = 4,
@@ -158,28 +156,46 @@ TEST_F(GridView, EveryFillMatchesTheSoftwareReconstruction) {
   }
 }
 
-// Cells are points up to the GPU's largest point, quads above it.
-TEST_F(GridView, CellsLargerThanTheGpusPointsAreDrawnToo) {
-  GLfloat range[2] = {1, 1};
+// Each fill's cells are drawn kQuadsPerDraw quads at a time, and a cell of
+// hundreds of pixels is one quad like any other.
+TEST_F(GridView, LongRunsAndLargeCellsAreDrawnWhole) {
   open(64, 64);
-  glGetFloatv(GL_POINT_SIZE_RANGE, range);
-  const int side = int(range[1]) + 1;  // a base cell a pixel wider than a point
-  if (2 * side > 2048) GTEST_SKIP() << "points of " << range[1] << " pixels";
   const std::vector<grid::TextureBitmap> bitmaps = testBitmaps(2, 11);
   setTextures(bitmaps);
-  const grid::GridFrame g = buildGrid(GridRecipe{.width = 2 * side,
-                                                 .height = side,
+  struct Case {
+    const char* name;
+    GridRecipe recipe;
+  } cases[] = {
+      {"runs of several draws", GridRecipe{.width = 640,
+                                           .height = 480,
+                                           .baseWidth = 40,
+                                           .baseHeight = 30,
+                                           .depth = 2,
+                                           .splitChance = 0.5,
+                                           .seed = 13}},
+      {"cells of hundreds of pixels", GridRecipe{.width = 1200,
+                                                 .height = 600,
                                                  .baseWidth = 2,
                                                  .baseHeight = 1,
                                                  .depth = 2,
                                                  .splitChance = 0.5,
-                                                 .seed = 12});
-  ASSERT_TRUE(std::any_of(g.cells.begin(), g.cells.end(), [](const grid::Cell& c) {
-    return c.level == 0 && c.fill != grid::CellFill::Traced;
-  })) << "no drawn cell larger than a point";
-  present(frameOf(g));
-  ImageDifference d = compareImages(view_->readTraced().rgb, reconstructed(g, bitmaps));
-  expectClose(d, "cells larger than points");
+                                                 .seed = 12}},
+  };
+  for (const Case& c : cases) {
+    const grid::GridFrame g = buildGrid(c.recipe);
+    present(frameOf(g));
+    ImageDifference d = compareImages(view_->readTraced().rgb, reconstructed(g, bitmaps));
+    expectClose(d, c.name);
+  }
+  const grid::GridFrame many = buildGrid(cases[0].recipe);
+  const auto interpolated =
+      std::count_if(many.cells.begin(), many.cells.end(),
+                    [](const grid::Cell& c) { return c.fill == grid::CellFill::Interpolate; });
+  EXPECT_GT(interpolated, 2 * client::GridCellPass::kQuadsPerDraw) << "runs of one draw only";
+  const grid::GridFrame large = buildGrid(cases[1].recipe);
+  EXPECT_TRUE(std::any_of(large.cells.begin(), large.cells.end(), [](const grid::Cell& c) {
+    return c.level <= 1 && c.fill != grid::CellFill::Traced;
+  })) << "no drawn cell of 300 pixels or more";
 }
 
 // The views' frames cover their letterbox: only the bars around it are cleared.

@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (frame.mode != paprsek::proto::StreamMode::Grid) continue;
     decodeGridPayload(frame);
     // A small largest point, so that both points and quads are made.
-    if (frame.grid) buildDrawList(*frame.grid, list, 8);
+    if (frame.grid) buildDrawList(*frame.grid, list);
   }
   return 0;
 }
