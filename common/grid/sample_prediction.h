@@ -17,14 +17,18 @@ namespace paprsek::grid {
 /// Predicts sample i's value from the values of earlier samples. Samples
 /// that do not carry the value (`present` false, such as untextured ones
 /// for texture coordinates) are skipped; a predictor that names one of
-/// them falls back to the last value that was present. `present` must not
-/// change while the prediction is in use.
+/// them falls back to the last value that was present.
 class SamplePrediction {
  public:
   SamplePrediction(const std::vector<Predictor>& predictors, const std::vector<bool>& present)
       : predictors_(predictors),
-        present_(present),
-        allPresent_(std::find(present.begin(), present.end(), false) == present.end()) {}
+        allPresent_(std::find(present.begin(), present.end(), false) == present.end()) {
+    if (allPresent_) return;
+    // The present samples and whether each one's predictor may be used,
+    // worked out once: a prediction serves every field of its samples.
+    for (size_t i = 0; i < present.size(); ++i)
+      if (present[i]) steps_.push_back({uint32_t(i), parentsPresent(predictors[i], present)});
+  }
 
   bool everyOnePresent() const { return allPresent_; }
 
@@ -32,27 +36,30 @@ class SamplePrediction {
   /// reads or writes values[i]. values has one entry per sample.
   template <class Code>
   void walk(std::vector<int64_t>& values, Code&& code) const {
-    // Every sample carries a colour: that walk needs no presence tests.
-    if (allPresent_) return walkPresent<true>(values, code);
-    walkPresent<false>(values, code);
-  }
-
- private:
-  template <bool kAll, class Code>
-  void walkPresent(std::vector<int64_t>& values, Code& code) const {
     int64_t last = 0;
-    for (size_t i = 0; i < values.size(); ++i) {
-      if (!kAll && !present_[i]) continue;
-      const Predictor& p = predictors_[i];
-      code(i, kAll || parentsPresent(p) ? predict(p, values, last) : last);
-      last = values[i];
+    if (allPresent_) {  // colours: every sample carries one, no presence to test
+      for (size_t i = 0; i < values.size(); ++i) {
+        code(i, predict(predictors_[i], values, last));
+        last = values[i];
+      }
+      return;
+    }
+    for (const Step& s : steps_) {
+      code(size_t(s.sample), s.predicted ? predict(predictors_[s.sample], values, last) : last);
+      last = values[s.sample];
     }
   }
 
-  bool parentsPresent(const Predictor& p) const {
+ private:
+  struct Step {
+    uint32_t sample;
+    bool predicted;  // every sample its predictor names is present
+  };
+
+  static bool parentsPresent(const Predictor& p, const std::vector<bool>& present) {
     static constexpr int kParents[] = {0, 1, 3, 2, 4};  // by Predictor::Kind
     for (int k = 0; k < kParents[p.kind]; ++k)
-      if (!present_[p.from[size_t(k)]]) return false;
+      if (!present[p.from[size_t(k)]]) return false;
     return true;
   }
 
@@ -81,8 +88,8 @@ class SamplePrediction {
   }
 
   const std::vector<Predictor>& predictors_;
-  const std::vector<bool>& present_;
   bool allPresent_;
+  std::vector<Step> steps_;  // when some sample is absent
 };
 
 }  // namespace paprsek::grid
