@@ -43,8 +43,8 @@ class GridCellPass {
   /// Quads a draw holds at most. llvmpipe (Mesa 22) splits a draw into
   /// segments of 1,024 indices and takes a segment's triangles in pairs as
   /// rectangles only when it holds whole quads: 170 quads are 1,020
-  /// indices. As rectangles, scene 2's cells cost the rasteriser a third of
-  /// the instructions.
+  /// indices. As rectangles, scene 2's cells cost less than half the
+  /// instructions they did as points.
   static constexpr uint32_t kQuadsPerDraw = 170;
 
   GridCellPass();
