@@ -40,11 +40,11 @@ class StreamBuffer {
 
 class GridCellPass {
  public:
-  /// Quads a draw holds at most. llvmpipe (Mesa 22) splits a draw into
-  /// segments of 1,024 indices and takes a segment's triangles in pairs as
-  /// rectangles only when it holds whole quads: 170 quads are 1,020
-  /// indices. As rectangles, scene 2's cells cost less than half the
-  /// instructions they did as points.
+  /// Quads a draw holds at most. llvmpipe (Mesa 22) takes triangles in
+  /// pairs as rectangles only within segments of a draw that hold whole
+  /// quads; its segments are 1,024 indices (draws of 170 quads, 1,020
+  /// indices, keep the rectangles, draws of 171 lose them). As rectangles, scene 2's cells cost
+  /// less than half the instructions they did as points.
   static constexpr uint32_t kQuadsPerDraw = 170;
 
   GridCellPass();

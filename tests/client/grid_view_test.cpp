@@ -181,21 +181,19 @@ TEST_F(GridView, LongRunsAndLargeCellsAreDrawnWhole) {
                                                  .splitChance = 0.5,
                                                  .seed = 12}},
   };
-  for (const Case& c : cases) {
-    const grid::GridFrame g = buildGrid(c.recipe);
-    present(frameOf(g));
-    ImageDifference d = compareImages(view_->readTraced().rgb, reconstructed(g, bitmaps));
-    expectClose(d, c.name);
-  }
-  const grid::GridFrame many = buildGrid(cases[0].recipe);
+  const grid::GridFrame grids[] = {buildGrid(cases[0].recipe), buildGrid(cases[1].recipe)};
   const auto interpolated =
-      std::count_if(many.cells.begin(), many.cells.end(),
+      std::count_if(grids[0].cells.begin(), grids[0].cells.end(),
                     [](const grid::Cell& c) { return c.fill == grid::CellFill::Interpolate; });
-  EXPECT_GT(interpolated, 2 * client::GridCellPass::kQuadsPerDraw) << "runs of one draw only";
-  const grid::GridFrame large = buildGrid(cases[1].recipe);
-  EXPECT_TRUE(std::any_of(large.cells.begin(), large.cells.end(), [](const grid::Cell& c) {
+  ASSERT_GT(interpolated, 2 * client::GridCellPass::kQuadsPerDraw) << "runs of one draw only";
+  ASSERT_TRUE(std::any_of(grids[1].cells.begin(), grids[1].cells.end(), [](const grid::Cell& c) {
     return c.level <= 1 && c.fill != grid::CellFill::Traced;
   })) << "no drawn cell of 300 pixels or more";
+  for (size_t i = 0; i < std::size(cases); ++i) {
+    present(frameOf(grids[i]));
+    ImageDifference d = compareImages(view_->readTraced().rgb, reconstructed(grids[i], bitmaps));
+    expectClose(d, cases[i].name);
+  }
 }
 
 // The views' frames cover their letterbox: only the bars around it are cleared.
