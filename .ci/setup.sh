@@ -17,7 +17,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang lld libclang-rt-14-dev
   libboost-dev libssl-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  libtbb-dev libtinyobjloader-dev libpng-dev libturbojpeg0-dev
+  libtbb-dev libtinyobjloader-dev libpng-dev libturbojpeg0-dev libjpeg62-turbo-dev
   liblz4-dev libzstd-dev
   libglfw3-dev libglm-dev libepoxy-dev libimgui-dev
   libgtest-dev libgmock-dev libbenchmark-dev

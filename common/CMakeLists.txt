@@ -26,4 +26,10 @@ add_library(paprsek_tcp STATIC net/tcp_connect.cpp)
 target_include_directories(paprsek_tcp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paprsek_tcp PUBLIC paprsek_options)
 
+# libjpeg's error handling for C++ callers (the server's encoder, the
+# client's decoder).
+add_library(paprsek_jpeg STATIC jpeg/jpeg_error.cpp)
+target_include_directories(paprsek_jpeg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(paprsek_jpeg PUBLIC paprsek_options libjpeg-turbo::jpeg)
+
 add_subdirectory(grid)

@@ -57,10 +57,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 # --- server and probe (begin)
-# JPEG encoding of frames (TurboJPEG, one handle per thread).
+# JPEG encoding of frames (libjpeg, one compressor per thread).
 add_library(paprsek_stream STATIC stream/jpeg_encoder.cpp)
 target_include_directories(paprsek_stream PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(paprsek_stream PUBLIC paprsek_texture PRIVATE libjpeg-turbo::turbojpeg)
+target_link_libraries(paprsek_stream PUBLIC paprsek_texture PRIVATE paprsek_jpeg)
 
 # Boost.Asio settings for every target that includes net/asio.h.
 add_library(paprsek_asio INTERFACE)

@@ -8,7 +8,8 @@ if(PAPRSEK_TEST_ONLY)
   list(FILTER SERVER_TEST_SOURCES INCLUDE REGEX "${PAPRSEK_TEST_ONLY}")
 endif()
 add_executable(paprsek_server_tests ${SERVER_TEST_SOURCES})
-target_link_libraries(paprsek_server_tests PRIVATE paprsek_render GTest::gtest_main)
+target_link_libraries(paprsek_server_tests PRIVATE paprsek_render paprsek_stream
+  libjpeg-turbo::turbojpeg GTest::gtest_main)
 target_compile_definitions(paprsek_server_tests PRIVATE PAPRSEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(paprsek_server_tests DISCOVERY_TIMEOUT 60)
 
