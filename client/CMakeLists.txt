@@ -6,7 +6,10 @@ include(ClientDependencies)
 # the unit tests link it alone.
 add_library(paprsek_client_core STATIC
   decode/grid_decoder.cpp
+  decode/jpeg_band_decoder.cpp
   decode/jpeg_decoder.cpp
+  decode/jpeg_restart_layout.cpp
+  decode/worker_threads.cpp
   input/camera_controller.cpp
   input/input_script.cpp
   input/key_map.cpp
@@ -20,7 +23,7 @@ add_library(paprsek_client_core STATIC
 target_include_directories(paprsek_client_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paprsek_client_core
   PUBLIC paprsek_common paprsek_grid glm::glm Threads::Threads
-  PRIVATE paprsek_tcp libjpeg-turbo::turbojpeg PkgConfig::GLFW3)
+  PRIVATE paprsek_tcp paprsek_jpeg libjpeg-turbo::turbojpeg PkgConfig::GLFW3)
 
 # Drawing: the window, the frame views (JPEG, and the grid reconstructed on
 # the GPU), the HUD and panels (OpenGL 3.3 core through libepoxy, Dear

@@ -67,7 +67,7 @@ if(PAPRSEK_CLIENT)
   add_executable(paprsek_client_tests ${CLIENT_TEST_SOURCES} integration/process.cpp)
   target_include_directories(paprsek_client_tests PRIVATE integration)
   target_link_libraries(paprsek_client_tests PRIVATE paprsek_client_logic paprsek_client_view
-    paprsek_texture libjpeg-turbo::turbojpeg GTest::gtest_main)
+    paprsek_texture libjpeg-turbo::turbojpeg libjpeg-turbo::jpeg GTest::gtest_main)
   target_compile_definitions(paprsek_client_tests PRIVATE
     PAPRSEK_CLIENT_BIN="$<TARGET_FILE:paprsek-client>"
     PAPRSEK_SERVER_BIN="$<TARGET_FILE:paprsek-server>"

@@ -2,7 +2,9 @@
 
 #include <turbojpeg.h>
 
+#include <algorithm>
 #include <string>
+#include <thread>
 
 #include "protocol/jpeg_baseline.h"
 
@@ -11,11 +13,25 @@ namespace {
 
 std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
+int threadsToUse(int asked) {
+  if (asked > 0) return asked;
+  return std::clamp(int(std::thread::hardware_concurrency()), 1, 4);
+}
+
+// A band owns at least this many restart intervals: each band decodes one
+// more above and below it than it keeps, and thin bands would mostly
+// decode those.
+constexpr size_t kMinIntervalsPerBand = 4;
+
 }  // namespace
 
-JpegDecoder::JpegDecoder(int maxDimension)
-    : handle_(tjInitDecompress()), maxDimension_(maxDimension) {
+JpegDecoder::JpegDecoder(int maxDimension, int threads)
+    : handle_(tjInitDecompress()),
+      maxDimension_(maxDimension),
+      workers_(threadsToUse(threads) - 1) {
   if (!handle_) throw std::runtime_error("TurboJPEG: cannot create a decompressor");
+  for (int i = 0; i <= workers_.helpers(); ++i)
+    bandDecoders_.push_back(std::make_unique<JpegBandDecoder>());
 }
 
 JpegDecoder::~JpegDecoder() { tjDestroy(handle_); }
@@ -43,12 +59,50 @@ void JpegDecoder::decode(std::span<const uint8_t> jpeg, int width, int height,
   if (out.size() < need)
     throw JpegRejected("JPEG: output buffer of " + std::to_string(out.size()) + " bytes, need " +
                        std::to_string(need));
+  const int bands = bandsFor(jpeg);
+  lastBands_ = bands;
+  if (bands > 1) return decodeBands(jpeg, bands, out, order);
+  decodeWhole(jpeg, width, height, out, order);
+}
+
+int JpegDecoder::bandsFor(std::span<const uint8_t> jpeg) {
+  if (workers_.helpers() == 0 || !findRestartLayout(jpeg, layout_)) return 1;
+  return int(
+      std::min(size_t(workers_.helpers() + 1), layout_.intervals.size() / kMinIntervalsPerBand));
+}
+
+void JpegDecoder::decodeWhole(std::span<const uint8_t> jpeg, int width, int height,
+                              std::span<uint8_t> out, RowOrder order) {
   auto* data = const_cast<uint8_t*>(jpeg.data());
   int flags = TJFLAG_LIMITSCANS | TJFLAG_STOPONWARNING;
   if (order == RowOrder::BottomUp) flags |= TJFLAG_BOTTOMUP;
   if (tjDecompress2(handle_, data, jpeg.size(), out.data(), width, width * kDecodedPixelSize,
                     height, TJPF_BGRX, flags) != 0)
     throw JpegRejected(std::string("JPEG: ") + tjGetErrorStr2(handle_));
+}
+
+void JpegDecoder::decodeBands(std::span<const uint8_t> jpeg, int bands, std::span<uint8_t> out,
+                              RowOrder order) {
+  const RestartLayout& l = layout_;
+  const size_t stride = size_t(l.width) * kDecodedPixelSize;
+  rows_.resize(size_t(l.height));
+  for (int r = 0; r < l.height; ++r)
+    rows_[size_t(r)] =
+        out.data() + stride * size_t(order == RowOrder::TopDown ? r : l.height - 1 - r);
+  const size_t n = l.intervals.size();
+  auto band = [&](int b) {
+    const size_t keepFirst = n * size_t(b) / size_t(bands),
+                 keepLast = n * size_t(b + 1) / size_t(bands);
+    const size_t first = keepFirst == 0 ? 0 : keepFirst - 1, last = std::min(n, keepLast + 1);
+    JpegBandDecoder& decoder = *bandDecoders_[size_t(b)];
+    cutBand(jpeg, l, first, last, decoder.bandBytes);
+    decoder.decode(decoder.bandBytes, l.width, l.rowOf(first), l.rowOf(keepFirst),
+                   l.rowOf(keepLast), rows_);
+  };
+  workers_.run(bands, band);
+  for (int b = 0; b < bands; ++b)
+    if (const std::string& why = bandDecoders_[size_t(b)]->why(); !why.empty())
+      throw JpegRejected("JPEG: " + why);
 }
 
 }  // namespace paprsek::client

@@ -6,8 +6,14 @@
 // warning and after a bounded number of scans.
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <stdexcept>
+#include <vector>
+
+#include "decode/jpeg_band_decoder.h"
+#include "decode/jpeg_restart_layout.h"
+#include "decode/worker_threads.h"
 
 namespace paprsek::client {
 
@@ -25,8 +31,9 @@ enum class RowOrder { TopDown, BottomUp };
 
 class JpegDecoder {
  public:
-  /// `maxDimension` caps width and height whatever the frame header says.
-  explicit JpegDecoder(int maxDimension = 4096);
+  /// `maxDimension` caps width and height whatever the frame header says;
+  /// `threads` decode bands at once (0: one per core, at most 4).
+  explicit JpegDecoder(int maxDimension = 4096, int threads = 0);
   ~JpegDecoder();
   JpegDecoder(const JpegDecoder&) = delete;
   JpegDecoder& operator=(const JpegDecoder&) = delete;
@@ -41,9 +48,23 @@ class JpegDecoder {
   void decode(std::span<const uint8_t> jpeg, int width, int height, std::span<uint8_t> out,
               RowOrder order = RowOrder::TopDown);
 
+  /// Bands the last decode() was cut into (1: decoded whole).
+  int lastBands() const { return lastBands_; }
+
  private:
+  void decodeWhole(std::span<const uint8_t> jpeg, int width, int height, std::span<uint8_t> out,
+                   RowOrder order);
+  void decodeBands(std::span<const uint8_t> jpeg, int bands, std::span<uint8_t> out,
+                   RowOrder order);
+  int bandsFor(std::span<const uint8_t> jpeg);
+
   void* handle_;  // one TurboJPEG decompressor, reused (creating one costs ~2 ms)
   int maxDimension_;
+  WorkerThreads workers_;
+  std::vector<std::unique_ptr<JpegBandDecoder>> bandDecoders_;  // one per thread
+  RestartLayout layout_;
+  std::vector<uint8_t*> rows_;
+  int lastBands_ = 0;
 };
 
 }  // namespace paprsek::client

@@ -2,7 +2,9 @@
 // Frame payload (frame header fields, then JPEG bytes), decoded as the
 // client decodes frames: the codec validates the fields, then the guarded
 // decoder checks the JPEG header against them, refuses anything but
-// baseline, and stops at the first warning or past its scan limit.
+// baseline, and stops at the first warning or past its scan limit. JPEGs
+// with a restart marker after every row of MCUs (seed restarts24x136) are
+// cut into bands decoded on two threads.
 
 #include <cstddef>
 #include <cstdint>
@@ -15,7 +17,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace paprsek;
   // A smaller cap than the client's keeps each run's buffer small.
-  static client::JpegDecoder decoder(1024);
+  static client::JpegDecoder decoder(1024, 2);
   static std::vector<uint8_t> pixels;
   try {
     auto message = proto::decodeServerMessage(proto::MessageType::Frame, {data, size});
