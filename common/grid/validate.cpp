@@ -39,14 +39,16 @@ class TreeWalk {
   }
 
   std::optional<std::string> leaf(const Cell& c) {
-    const std::string name = "cell " + std::to_string(next_);
+    // The cell's name is made only for an error: a frame has thousands.
+    auto name = [index = next_] { return "cell " + std::to_string(index); };
     ++next_;
     if (int(c.fill) >= kCellFillCount)
-      return name + ": unknown fill " + std::to_string(int(c.fill));
+      return name() + ": unknown fill " + std::to_string(int(c.fill));
     for (uint32_t s : c.corners)
-      if (s >= g_.samples.size()) return name + ": sample " + std::to_string(s) + " out of range";
+      if (s >= g_.samples.size())
+        return name() + ": sample " + std::to_string(s) + " out of range";
     if (c.fill == CellFill::Textured && g_.samples[c.corners[kTopLeft]].texture < 0)
-      return name + ": textured, but its top-left sample has no texture";
+      return name() + ": textured, but its top-left sample has no texture";
     if (c.fill == CellFill::Traced) tracedBytes_ += size_t(cellBox(g_, c).pixelCount()) * 3;
     return std::nullopt;
   }
