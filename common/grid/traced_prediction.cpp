@@ -1,6 +1,11 @@
 #include "grid/traced_prediction.h"
 
 #include <algorithm>
+#include <cstring>
+
+#if defined(__SSSE3__)
+#include <tmmintrin.h>
+#endif
 
 #include "grid/cell_geometry.h"
 #include "grid/grid_codec.h"
@@ -17,7 +22,7 @@ uint8_t byteOf(float channel) {
 }
 
 struct CornerBytes {
-  uint8_t rgb[4][3];
+  uint8_t rgb[4][4];  // R, G, B and a pad byte, so a corner loads as one word
 };
 
 /// The bytes of the corners a w x h cell's pixels take (cells are mostly a
@@ -70,9 +75,29 @@ std::vector<uint8_t> tracedResiduals(const GridFrame& g) {
 
 void restoreTracedPixels(GridFrame& g) {
   uint8_t* pixels = g.tracedPixels.data();  // not through the vector: it could alias the bytes
+  const uint8_t* end = pixels + g.tracedPixels.size();
   forEachTracedRun(g, [&](size_t at, const uint8_t* rgb, int count) {
-    for (size_t k = at; k < at + size_t(count) * 3; k += 3)
-      for (size_t ch = 0; ch < 3; ++ch) pixels[k + ch] = uint8_t(pixels[k + ch] + rgb[ch]);
+    uint8_t* p = pixels + at;
+    int x = 0;
+#if defined(__SSSE3__)
+    // Four pixels at a time: the corner's bytes spread over 12 lanes, the
+    // last 4 lanes add 0 to the bytes after the run, which are stored back
+    // unchanged (so 16 bytes must remain in the buffer).
+    if (count >= 4) {
+      uint32_t word;
+      std::memcpy(&word, rgb, 4);
+      const __m128i spread = _mm_setr_epi8(0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, -1, -1, -1, -1);
+      const __m128i add = _mm_shuffle_epi8(_mm_cvtsi32_si128(int(word)), spread);
+      for (; x + 4 <= count && p + 16 <= end; x += 4, p += 12) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_add_epi8(v, add));
+      }
+    }
+#else
+    (void)end;
+#endif
+    for (; x < count; ++x, p += 3)
+      for (size_t ch = 0; ch < 3; ++ch) p[ch] = uint8_t(p[ch] + rgb[ch]);
   });
 }
 

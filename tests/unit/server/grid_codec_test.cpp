@@ -57,10 +57,11 @@ TEST(GridCodec, QuantisationRoundsHalvesAwayFromZero) {
   EXPECT_EQ(quantizeChannel(1e9f), 65535.0f / 4096.0f);
 }
 
-/// A base grid of w x h cells over a smooth horizontal gradient.
-GridFrame gradient(int w, int h) {
+/// A base grid of w x h cells of `pixels` x `pixels` over a smooth
+/// horizontal gradient.
+GridFrame gradient(int w, int h, int pixels = 4) {
   GridFrame g;
-  g.width = w * 4, g.height = h * 4, g.baseWidth = w, g.baseHeight = h, g.depth = 0;
+  g.width = w * pixels, g.height = h * pixels, g.baseWidth = w, g.baseHeight = h, g.depth = 0;
   for (int y = 0; y <= h; ++y)
     for (int x = 0; x <= w; ++x) {
       Sample s;
@@ -92,6 +93,18 @@ TEST(GridCodec, TracedPixelsSurviveWhateverTheirCornersHold) {
   const GridFrame back = decodeGrid(encodeGrid(g));
   EXPECT_EQ(back.tracedPixels, g.tracedPixels);
   EXPECT_EQ(back.cells, g.cells);
+}
+
+TEST(GridCodec, TracedPixelsOfCellsOfEveryWidthSurvive) {
+  // Rows of 1 to 10 pixels a half: the decoder restores runs of four pixels
+  // at a time where it can, up to the last byte of the frame.
+  for (int pixels : {2, 3, 7, 8, 9, 13, 16, 20}) {
+    GridFrame g = gradient(3, 2, pixels);
+    for (Cell& c : g.cells) c.fill = CellFill::Traced;
+    for (int i = 0; i < g.width * g.height * 3; ++i)
+      g.tracedPixels.push_back(uint8_t(i * 37 + i / 7));
+    EXPECT_EQ(decodeGrid(encodeGrid(g)).tracedPixels, g.tracedPixels) << pixels;
+  }
 }
 
 TEST(GridCodec, EveryTruncationIsRefusedWithAReason) {
