@@ -45,8 +45,7 @@ class TreeWalk {
     if (int(c.fill) >= kCellFillCount)
       return name() + ": unknown fill " + std::to_string(int(c.fill));
     for (uint32_t s : c.corners)
-      if (s >= g_.samples.size())
-        return name() + ": sample " + std::to_string(s) + " out of range";
+      if (s >= g_.samples.size()) return name() + ": sample " + std::to_string(s) + " out of range";
     if (c.fill == CellFill::Textured && g_.samples[c.corners[kTopLeft]].texture < 0)
       return name() + ": textured, but its top-left sample has no texture";
     if (c.fill == CellFill::Traced) tracedBytes_ += size_t(cellBox(g_, c).pixelCount()) * 3;
