@@ -1,8 +1,8 @@
 #include "decode/jpeg_band_decoder.h"
 
-#include "jpeg/jpeg_error.h"
-
 #include <jerror.h>
+
+#include "jpeg/jpeg_error.h"
 
 namespace paprsek::client {
 

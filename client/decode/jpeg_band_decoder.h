@@ -9,6 +9,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace paprsek::client {
@@ -27,6 +28,8 @@ class JpegBandDecoder {
   bool decode(std::span<const uint8_t> band, int width, int bandTop, int keepTop, int keepEnd,
               std::span<uint8_t* const> rows);
   const std::string& why() const { return why_; }
+  /// Records a failure around the decode (no memory for the band).
+  void fail(std::string why) { why_ = std::move(why); }
 
   std::vector<uint8_t> bandBytes;  // where the caller cuts the band, reused
 

@@ -95,9 +95,13 @@ void JpegDecoder::decodeBands(std::span<const uint8_t> jpeg, int bands, std::spa
                  keepLast = n * size_t(b + 1) / size_t(bands);
     const size_t first = keepFirst == 0 ? 0 : keepFirst - 1, last = std::min(n, keepLast + 1);
     JpegBandDecoder& decoder = *bandDecoders_[size_t(b)];
-    cutBand(jpeg, l, first, last, decoder.bandBytes);
-    decoder.decode(decoder.bandBytes, l.width, l.rowOf(first), l.rowOf(keepFirst),
-                   l.rowOf(keepLast), rows_);
+    try {  // a part must not throw: it may run on a helper thread
+      cutBand(jpeg, l, first, last, decoder.bandBytes);
+      decoder.decode(decoder.bandBytes, l.width, l.rowOf(first), l.rowOf(keepFirst),
+                     l.rowOf(keepLast), rows_);
+    } catch (const std::exception& e) {
+      decoder.fail(e.what());
+    }
   };
   workers_.run(bands, band);
   for (int b = 0; b < bands; ++b)

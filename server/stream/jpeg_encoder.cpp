@@ -38,11 +38,13 @@ struct VectorDestination {
     d.out->resize(d.out->size() - d.manager.free_in_buffer);
   }
   static void grow(j_compress_ptr c, size_t size) {
+    bool grown = true;
     try {
       of(c).out->resize(size);
     } catch (const std::bad_alloc&) {
-      jpeg::failOutOfMemory(*reinterpret_cast<j_common_ptr>(c));
+      grown = false;  // leave the handler before libjpeg's error jumps away
     }
+    if (!grown) jpeg::failOutOfMemory(*reinterpret_cast<j_common_ptr>(c));
   }
 };
 
