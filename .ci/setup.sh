@@ -18,7 +18,7 @@ packages=(
   libboost-dev libssl-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libtbb-dev libtinyobjloader-dev libpng-dev libturbojpeg0-dev libjpeg62-turbo-dev
-  liblz4-dev libzstd-dev
+  libzstd-dev
   libglfw3-dev libglm-dev libepoxy-dev libimgui-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
