@@ -32,6 +32,7 @@ void install(ErrorTrap& trap, jpeg_common_struct& cinfo) {
 
 void failOutOfMemory(jpeg_common_struct& cinfo) {
   cinfo.err->msg_code = JERR_OUT_OF_MEMORY;
+  cinfo.err->msg_parm.i[0] = 0;  // the message's "case" number
   cinfo.err->error_exit(&cinfo);
   std::abort();  // error_exit does not return
 }
