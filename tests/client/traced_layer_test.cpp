@@ -13,7 +13,8 @@ namespace paprsek::client {
 namespace {
 
 TEST(TracedLayer, EveryTracedPixelLandsPackedInItsPlace) {
-  // Odd sizes and deep splits: cells 1 to 9 pixels wide; mostly traced.
+  // Odd sizes and deep splits: cells from under a pixel to 41 pixels wide,
+  // mostly traced.
   for (auto [w, h, seed] : {std::tuple{157, 119, 1u}, {64, 48, 2u}, {333, 17, 3u}}) {
     test::GridRecipe recipe{.width = w,
                             .height = h,
