@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "protocol/jpeg_baseline.h"
+
 namespace paprsek::client {
 namespace {
 
@@ -31,27 +33,18 @@ bool readFrame(std::span<const uint8_t> j, size_t at, size_t length, Header& h) 
 
 /// The segments up to the scan's; false unless the frame and scan suit bands.
 bool readHeader(std::span<const uint8_t> j, Header& h) {
-  if (j.size() < 2 || j[0] != 0xFF || j[1] != 0xD8) return false;
-  size_t i = 2;
-  while (i + 4 <= j.size()) {
-    if (j[i] != 0xFF) return false;
-    const uint8_t marker = j[i + 1];
-    if (marker == 0xFF) {  // fill byte
-      ++i;
-      continue;
-    }
-    const size_t length = be16(j, i + 2);
-    if (length < 2 || i + 2 + length > j.size()) return false;
-    if (marker == kSof0 && !readFrame(j, i, length, h)) return false;
-    if (marker >= 0xC1 && marker <= 0xCF && marker != 0xC4 && marker != 0xCC) return false;
-    if (marker == kDri && length == 4) h.restartMcus = be16(j, i + 4);
-    if (marker == kSos) {
-      h.scanStart = i + 2 + length;
-      return h.components == 3 && length >= 3 && j[i + 4] == 3;  // one interleaved scan
-    }
-    i += 2 + length;
-  }
-  return false;
+  bool suits = false;
+  proto::walkJpegSegments(j, [&](uint8_t marker, size_t at, size_t length) {
+    if (length < 2 || at + 2 + length > j.size()) return false;
+    if (proto::isStartOfFrame(marker) && (marker != kSof0 || !readFrame(j, at, length, h)))
+      return false;
+    if (marker == kDri && length == 4) h.restartMcus = be16(j, at + 4);
+    if (marker != kSos) return true;
+    h.scanStart = at + 2 + length;
+    suits = h.components == 3 && length >= 3 && j[at + 4] == 3;  // one interleaved scan
+    return false;
+  });
+  return suits;
 }
 
 /// Each interval's bytes, from the markers that end them; false unless the
