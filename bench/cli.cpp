@@ -150,7 +150,8 @@ void addFlags(CLI::App& app, Invocation& inv, ListFlags& f) {
   app.add_option("--scenes-dir", o.scenesDir, "Directory of the scene files")
       ->check(CLI::ExistingDirectory);
   app.add_option("--scenes", f.scenes,
-                 "scenes/accel: scene names (default spheres,mirrors,textured,mesh)");
+                 "scenes/accel: scene names (default spheres,mirrors,textured,mesh); subsample: "
+                 "those of the thesis scenes");
   app.add_option("--scene-sizes", f.sceneSizes, "scenes: sizes (default 640x480,1280x720)");
   app.add_option("--lights", f.lights, "lights: light counts (default 1,2,4,8; --full 1..8)");
   app.add_option("--objects", f.objects,

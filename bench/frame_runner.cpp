@@ -118,9 +118,6 @@ Json frameRecord(const FrameCase& c, const FrameResult& r) {
   return record;
 }
 
-namespace {
-
-/// The variants --variants names, and the first one, the base.
 std::vector<Variant> chosenVariants(const BenchOptions& o, const std::vector<Variant>& variants) {
   if (o.variants.empty()) return variants;
   std::vector<Variant> chosen;
@@ -130,8 +127,6 @@ std::vector<Variant> chosenVariants(const BenchOptions& o, const std::vector<Var
       chosen.push_back(variants[i]);
   return chosen;
 }
-
-}  // namespace
 
 std::vector<std::vector<FrameResult>> runCases(Context& ctx, const std::string& section,
                                                Table& table, const std::vector<FrameCase>& cases,

@@ -48,6 +48,9 @@ RenderSettings baseSettings(const FrameCase& c);
 std::vector<FrameResult> measureVariants(Context& ctx, const FrameCase& c,
                                          const std::vector<Variant>& variants);
 
+/// The variants --variants names, and the first one, the base of the comparison.
+std::vector<Variant> chosenVariants(const BenchOptions& o, const std::vector<Variant>& variants);
+
 /// Mrays/s of one kind of ray in a frame (the kind's count over the whole
 /// frame time: a share of the throughput, not that kind's own speed).
 double mraysPerSecond(uint64_t rays, double ms);

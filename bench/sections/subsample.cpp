@@ -5,6 +5,7 @@
 // against the full-quality render (PSNR, SSIM, pixels identical, objects
 // missed) for every grid size and fill mode.
 
+#include <algorithm>
 #include <iostream>
 
 #include "frame_runner.h"
@@ -133,12 +134,13 @@ void runSubsampleSection(Context& ctx) {
   const BenchOptions& o = ctx.options();
   std::vector<Size> sizes{{640, 480}};
   if (o.full) sizes.push_back({1280, 720});
-  const std::vector<Variant> variants = subsampleVariants();
+  const std::vector<Variant> variants = chosenVariants(o, subsampleVariants());
   Table table("subsample: grid size, fill mode and pixel size against full quality (median frame)",
               {"case", "size", "variant", "median ms", "fps", "speed-up", "samples", "isect tests",
                "PSNR dB", "SSIM", "within 1/255", "missed"});
   for (Size size : sizes)
     for (const char* name : kThesisScenes) {
+      if (std::find(o.scenes.begin(), o.scenes.end(), name) == o.scenes.end()) continue;
       auto scene = loadNamedScene(o.scenesDir, name);
       FrameCase c{name, scene, sceneCamera(*scene), size, ctx.maxThreads()};
       std::cout << kSection << ": " << name << " " << size.width << "x" << size.height << "\n";

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <future>
@@ -34,6 +35,7 @@ struct Options {
   std::string camera;
   double time = 0;
   int threads = 0;
+  int repeat = 0;  // frames timed after the first
   bool stats = false;
   bool noShadows = false;
   bool noTextures = false;
@@ -108,6 +110,22 @@ FrameStats renderWithProgress(Renderer& renderer, const FrameRequest& request, F
   return result.get();
 }
 
+/// --repeat: renders the frame `frames` times more and prints their median
+/// time (the first frame builds the acceleration structures). Returns the
+/// last frame's statistics.
+FrameStats timeRepeats(Renderer& renderer, const FrameRequest& request, FrameBuffers& out,
+                       ThreadPool& pool, int frames) {
+  std::vector<double> ms;
+  FrameStats stats;
+  for (int i = 0; i < frames; ++i) {
+    stats = renderer.render(request, out, pool);
+    ms.push_back(stats.totalMs);
+  }
+  std::nth_element(ms.begin(), ms.begin() + ptrdiff_t(ms.size() / 2), ms.end());
+  std::cout << "median of " << frames << " frames: " << ms[ms.size() / 2] << " ms\n";
+  return stats;
+}
+
 /// --compare-full: the same frame at full quality, and how the subsampled
 /// one compares with it.
 void compareWithFull(Renderer& renderer, const FrameRequest& request, const FrameBuffers& sub,
@@ -161,6 +179,7 @@ int run(const Options& o) {
   Renderer renderer(scene);
   FrameBuffers out;
   FrameStats stats = renderWithProgress(renderer, request, out, *pool);
+  if (o.repeat > 0) stats = timeRepeats(renderer, request, out, *pool, o.repeat);
   if (!o.saveGrid.empty())
     saveGridFiles(o.saveGrid, out.grid, sceneTextureBitmaps(*scene, o.bakeSide));
   if (o.gridOverlay)
@@ -250,6 +269,11 @@ int main(int argc, char** argv) {
   app.add_option("--time", o.time, "Animation time in seconds")->capture_default_str();
   app.add_option("--threads", o.threads, "Render threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  app.add_option("--repeat", o.repeat,
+                 "Render N frames more after the first and print their median time "
+                 "(the first builds the acceleration structures)")
+      ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   app.add_flag("--stats", o.stats, "Print the frame statistics as JSON");
   app.add_flag("--no-shadows", o.noShadows, "Turn shadow rays off");
