@@ -45,8 +45,10 @@ target_link_libraries(paprsek-texgen PRIVATE paprsek_texture CLI11::CLI11)
 # No fused multiply-add contraction, so baked procedural textures come out
 # bit-identical whichever compiler and CPU built them, and a bitmap's SIMD
 # samples equal its scalar ones.
+# The renderer's fill of interpolated cells likewise, so that it equals the
+# reconstruction rule's (common/grid, built the same way) byte for byte.
 set_source_files_properties(render/texture/procedural.cpp render/texture/image_texture.cpp
-  apps/texgen_main.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+  render/subsample/cell_fill.cpp apps/texgen_main.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # GCC 12 leaves libstdc++'s masked assignment on fixed-size simd types
 # (where(m, x) = y) as an out-of-line call in large functions; the packet
 # shading and tracing files raise its inlining limits so it stays inline.

@@ -95,8 +95,9 @@ std::optional<std::string> GridCellPass::checkLimits(const grid::GridFrame& grid
     return "a " + std::to_string(grid.width) + "x" + std::to_string(grid.height) +
            " traced image: larger than this GPU's textures (" + std::to_string(maxTextureSize_) +
            ")";
-  // A cell takes three texels of its buffer; a sample two (textured) or one.
-  const size_t texels = std::max(grid.cells.size() * 3, grid.samples.size() * 2);
+  // A cell takes three texels of its buffer; a sample three (textured) or one.
+  const size_t texels =
+      std::max(grid.cells.size() * 3, grid.samples.size() * (kTexturedFloats / 4));
   if (texels > size_t(maxBufferTexels_))
     return std::to_string(grid.cells.size()) + " cells of " + std::to_string(grid.samples.size()) +
            " samples: more than this GPU's texture buffers (" + std::to_string(maxBufferTexels_) +

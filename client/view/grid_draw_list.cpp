@@ -28,7 +28,7 @@ CellRecord recordOf(const GridFrame& grid, const Cell& cell) {
 
 void packSamples(const GridFrame& grid, bool anyTextured, GridDrawList& list) {
   list.colors.resize(grid.samples.size() * 4);
-  list.textured.resize(anyTextured ? grid.samples.size() * 8 : 0);
+  list.textured.resize(anyTextured ? grid.samples.size() * kTexturedFloats : 0);
   float* c = list.colors.data();
   for (const grid::Sample& s : grid.samples) {
     c[0] = s.color.r, c[1] = s.color.g, c[2] = s.color.b, c[3] = 0;
@@ -37,9 +37,12 @@ void packSamples(const GridFrame& grid, bool anyTextured, GridDrawList& list) {
   if (!anyTextured) return;
   float* t = list.textured.data();
   for (const grid::Sample& s : grid.samples) {
-    t[0] = s.u, t[1] = s.v, t[2] = s.modulate.r, t[3] = s.modulate.g;
-    t[4] = s.modulate.b, t[5] = s.add.r, t[6] = s.add.g, t[7] = s.add.b;
-    t += 8;
+    // Textured cells' corners all have a depth (validated); others none.
+    const float q = s.texture >= 0 ? 1 / s.depth : 0;
+    t[0] = s.u * q, t[1] = s.v * q, t[2] = q, t[3] = 0;
+    t[4] = s.modulate.r, t[5] = s.modulate.g, t[6] = s.modulate.b, t[7] = 0;
+    t[8] = s.add.r, t[9] = s.add.g, t[10] = s.add.b, t[11] = 0;
+    t += kTexturedFloats;
   }
 }
 

@@ -7,6 +7,7 @@
 // rasteriser runs every branch of a shader), the textured ones grouped by
 // texture, so each texture is bound once per frame.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -43,13 +44,17 @@ struct OutlineRect {
 };
 static_assert(sizeof(OutlineRect) == 12);
 
+inline constexpr std::size_t kTexturedFloats = 12;
+
 struct GridDrawList {
   std::vector<CellRecord> cells;  // the runs below, one after another
   CellRun interpolated, corner;
   std::vector<TextureGroup> groups;  // the textured cells, after the others
   std::vector<float> colors;         // 4 per sample: r, g, b, 0
-  std::vector<float> textured;  // 8 per sample when any cell is textured: u, v, modulate, add, 0
-  TracedLayer traced;           // the Traced cells, drawn by none of the runs
+  // kTexturedFloats per sample when any cell is textured: u / depth, v / depth,
+  // 1 / depth (blended, they give perspective-correct u, v), 0, modulate, 0, add, 0.
+  std::vector<float> textured;
+  TracedLayer traced;  // the Traced cells, drawn by none of the runs
   // Scratch, kept for its storage.
   std::vector<CellRecord> byFill[grid::kCellFillCount];
   std::vector<uint64_t> textureKeys;

@@ -77,19 +77,17 @@ constexpr const char* kCornerFragment = R"(
 noperspective in vec3 c0;
 void main() { color = stored(c0); })";
 
-// Textured: the blends of the corners' texture coordinates (p and q of u, v
-// in one vec4), modulating and additive colours.
+// Textured: the blends of the corners' u / depth, v / depth and 1 / depth
+// (perspective-correct coordinates), modulating and additive colours.
 constexpr const char* kTexturedVertex = R"(
-uniform samplerBuffer textured;  // two texels per sample: u, v, modulate; add
-noperspective out vec4 uvRows;
+uniform samplerBuffer textured;  // three texels per sample: u/z, v/z, 1/z; modulate; add
+noperspective out vec3 uvRowsP, uvRowsQ;
 noperspective out vec3 modulateP, modulateQ, addP, addQ;
 noperspective out float fy;
 void fetch(uint index, out vec3 uv, out vec3 modulate, out vec3 add) {
-  vec4 first = texelFetch(textured, int(index) * 2);
-  vec4 second = texelFetch(textured, int(index) * 2 + 1);
-  uv = vec3(first.xy, 0.0);
-  modulate = vec3(first.zw, second.x);
-  add = second.yzw;
+  uv = texelFetch(textured, int(index) * 3).xyz;
+  modulate = texelFetch(textured, int(index) * 3 + 1).xyz;
+  add = texelFetch(textured, int(index) * 3 + 2).xyz;
 }
 void main() {
   placeCorner();
@@ -99,9 +97,7 @@ void main() {
   fetch(k.y, t1, m1, a1);
   fetch(k.z, t2, m2, a2);
   fetch(k.w, t3, m3, a3);
-  vec3 uvP, uvQ;
-  bilinearRows(t0, t1, t2, t3, uvP, uvQ);
-  uvRows = vec4(uvP.xy, uvQ.xy);
+  bilinearRows(t0, t1, t2, t3, uvRowsP, uvRowsQ);
   bilinearRows(m0, m1, m2, m3, modulateP, modulateQ);
   bilinearRows(a0, a1, a2, a3, addP, addQ);
   fy = f.y;
@@ -110,14 +106,15 @@ void main() {
 // The bitmap is uploaded bottom row first with GL_LINEAR and no mipmaps, so
 // the sampler's (u, v) is the rule's: v up, texel centres at half integers.
 constexpr const char* kTexturedFragment = R"(
-noperspective in vec4 uvRows;
+noperspective in vec3 uvRowsP, uvRowsQ;
 noperspective in vec3 modulateP, modulateQ, addP, addQ;
 noperspective in float fy;
 uniform sampler2D bitmap;
 uniform float period;    // texture-space units the bitmap spans
 uniform bool repeatWrap;
 void main() {
-  vec2 uv = (uvRows.xy + fy * uvRows.zw) / period;
+  vec3 uvq = uvRowsP + fy * uvRowsQ;
+  vec2 uv = uvq.xy / uvq.z / period;
   // Into [0, 1) first, as the CPU does: large coordinates keep their precision.
   if (repeatWrap) uv = uv - floor(uv);
   vec3 texel = textureLod(bitmap, uv, 0.0).rgb;

@@ -11,5 +11,9 @@ add_library(paprsek_grid STATIC
   traced_prediction.cpp
   validate.cpp
   zstd_frame.cpp)
+# No fused multiply-add contraction: the rule evaluates exactly the
+# operations written, as the renderer's own fill of the same cells does
+# (server/CMakeLists.txt), so the two give the same bytes.
+set_source_files_properties(reconstruct.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(paprsek_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(paprsek_grid PUBLIC paprsek_options PRIVATE zstd::libzstd_shared)

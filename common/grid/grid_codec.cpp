@@ -15,7 +15,8 @@ namespace paprsek::grid {
 namespace {
 
 constexpr uint8_t kMagic[4] = {'P', 'G', 'R', 'D'};
-constexpr uint8_t kVersion = 3;  // 2: samples predicted; 3: traced pixels too
+// 2: samples predicted; 3: traced pixels too; 4: textured samples' depth.
+constexpr uint8_t kVersion = 4;
 constexpr float kFixedScale = 4096.0f;
 
 /// std::lround (halves away from zero) of a magnitude below 2^31, without
@@ -148,9 +149,10 @@ void readTexturing(Reader& r, const std::vector<Predictor>& predictors,
   readValues(r, texturedOnly, 0, 0x7fffffff, "the texture index", values);
   for (size_t i = 0; i < samples.size(); ++i)
     if (textured[i]) samples[i].texture = int32_t(values[i]);
-  for (float Sample::*coordinate : {&Sample::u, &Sample::v}) {
-    readValues(r, texturedOnly, -kMaxFixedCoordinate, kMaxFixedCoordinate, "a texture coordinate",
-               values);
+  for (float Sample::*coordinate : {&Sample::u, &Sample::v, &Sample::depth}) {
+    const bool depth = coordinate == &Sample::depth;
+    readValues(r, texturedOnly, depth ? 1 : -kMaxFixedCoordinate, kMaxFixedCoordinate,
+               depth ? "a depth" : "a texture coordinate", values);
     for (size_t i = 0; i < samples.size(); ++i)
       if (textured[i]) samples[i].*coordinate = float(values[i]) / kCoordinateScale;
   }
@@ -171,6 +173,11 @@ Rgb quantize(Rgb c) { return {quantizeChannel(c.r), quantizeChannel(c.g), quanti
 float quantizeCoordinate(float t) {
   if (!(t == t)) return 0;
   return float(coordinateToFixed(t)) / kCoordinateScale;
+}
+
+float quantizeDepth(float z) {
+  constexpr float kNearest = 1 / kCoordinateScale;
+  return quantizeCoordinate(z > kNearest ? z : kNearest);  // NaN too
 }
 
 std::vector<uint8_t> encodeGrid(const GridFrame& g) {
@@ -200,6 +207,8 @@ std::vector<uint8_t> encodeGrid(const GridFrame& g) {
               valuesOf(g.samples, [](const Sample& s) { return coordinateToFixed(s.u); }));
   writeValues(w, texturedOnly,
               valuesOf(g.samples, [](const Sample& s) { return coordinateToFixed(s.v); }));
+  writeValues(w, texturedOnly,
+              valuesOf(g.samples, [](const Sample& s) { return coordinateToFixed(s.depth); }));
   writeColors(w, texturedOnly, g.samples, &Sample::modulate);
   writeColors(w, texturedOnly, g.samples, &Sample::add);
   w.bytes(tracedResiduals(g));

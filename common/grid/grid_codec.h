@@ -23,6 +23,8 @@ Rgb quantize(Rgb c);
 /// Texture coordinates travel as signed 16.16 fixed point, clamped to
 /// +-16383 (textures repeat long before that).
 float quantizeCoordinate(float t);
+/// View depths travel like coordinates, clamped to [1/65536, 16383]: never 0.
+float quantizeDepth(float z);
 
 /// Thrown on input that is not a well-formed grid; the message says what.
 class GridCodecError : public std::runtime_error {

@@ -27,7 +27,7 @@ struct Rgb {
 /// How a leaf cell's pixels are made.
 enum class CellFill : uint8_t {
   Interpolate = 0,  // bilinear blend of the four corner colours at pixel centres
-  Textured = 1,     // texture(bilinear uv) * bilinear modulate + bilinear add
+  Textured = 1,     // texture(perspective-correct uv) * bilinear modulate + bilinear add
   Traced = 2,       // every pixel traced: the pixels travel with the grid
   Corner = 3,       // every pixel takes the top-left corner's colour
 };
@@ -37,10 +37,13 @@ inline constexpr int kCellFillCount = 4;
 struct Sample {
   Rgb color;  // the traced colour
   // Textured samples (texture >= 0): texture-space coordinates and the
-  // lighting split, so that color = texture(u, v) * modulate + add.
+  // lighting split, so that color = texture(u, v) * modulate + add, and the
+  // hit's view depth (along the camera's axis, > 0), by which a textured
+  // cell interpolates its coordinates perspective-correct.
   int32_t texture = -1;
   float u = 0, v = 0;
   Rgb modulate, add;
+  float depth = 0;
   bool operator==(const Sample&) const = default;
 };
 

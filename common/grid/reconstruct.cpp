@@ -55,13 +55,19 @@ void reconstructCell(const GridFrame& grid, const Cell& cell, const TextureSourc
       break;
     case CellFill::Textured:
       if (!textures) throw std::invalid_argument("grid: a textured cell needs its textures");
-      forEachPixel(grid, cell, image, [&](const Weights& k) {
-        Rgb t =
-            textures->sample(a.texture, k.blend(a.u, b.u, c.u, d.u), k.blend(a.v, b.v, c.v, d.v));
-        return t * k.blend(a.modulate, b.modulate, c.modulate, d.modulate) +
-               k.blend(a.add, b.add, c.add, d.add);
-      });
-      break;
+      {
+        // Perspective-correct: u / z, v / z and 1 / z blend bilinearly.
+        const float qa = 1 / a.depth, qb = 1 / b.depth, qc = 1 / c.depth, qd = 1 / d.depth;
+        forEachPixel(grid, cell, image, [&](const Weights& k) {
+          const float q = k.blend(qa, qb, qc, qd);
+          const float u = k.blend(a.u * qa, b.u * qb, c.u * qc, d.u * qd) / q;
+          const float v = k.blend(a.v * qa, b.v * qb, c.v * qc, d.v * qd) / q;
+          return textures->sample(a.texture, u, v) *
+                     k.blend(a.modulate, b.modulate, c.modulate, d.modulate) +
+                 k.blend(a.add, b.add, c.add, d.add);
+        });
+        break;
+      }
     case CellFill::Corner:
       forEachPixel(grid, cell, image, [&](const Weights&) { return a.color; });
       break;

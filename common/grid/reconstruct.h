@@ -7,9 +7,12 @@
 //   fx = (px + .5 - x0) / (x1 - x0), fy = (py + .5 - y0) / (y1 - y0)
 //   bilerp(q) = (q[TL] (1 - fx) + q[TR] fx) (1 - fy) + (q[BL] (1 - fx) + q[BR] fx) fy
 //   Interpolate: pixel = bilerp(color)
-//   Textured:    pixel = texture(bilerp(u), bilerp(v)) * bilerp(modulate) + bilerp(add)
-//                (the top-left corner's texture; bitmaps sampled bilinearly
-//                without mipmaps, procedural textures by their formula)
+//   Textured:    pixel = texture(u, v) * bilerp(modulate) + bilerp(add), where
+//                q = 1 / depth, u = bilerp(u q) / bilerp(q), v = bilerp(v q) / bilerp(q)
+//                (perspective-correct: exact across a plane whatever its
+//                coordinates' spread; the top-left corner's texture; bitmaps
+//                sampled bilinearly without mipmaps, procedural textures by
+//                their formula)
 //   Traced:      pixel = the cell's traced pixel
 //   Corner:      pixel = color[TL]
 // then each channel is clamped to [0, 1] and stored as round(255 c).

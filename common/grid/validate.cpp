@@ -46,8 +46,11 @@ class TreeWalk {
       return name() + ": unknown fill " + std::to_string(int(c.fill));
     for (uint32_t s : c.corners)
       if (s >= g_.samples.size()) return name() + ": sample " + std::to_string(s) + " out of range";
-    if (c.fill == CellFill::Textured && g_.samples[c.corners[kTopLeft]].texture < 0)
-      return name() + ": textured, but its top-left sample has no texture";
+    if (c.fill == CellFill::Textured)
+      for (uint32_t s : c.corners)
+        if (const Sample& x = g_.samples[s]; x.texture < 0 || !(x.depth > 0))
+          return name() + ": textured, but its sample " + std::to_string(s) +
+                 (x.texture < 0 ? " has no texture" : " has no depth");
     if (c.fill == CellFill::Traced) tracedBytes_ += size_t(cellBox(g_, c).pixelCount()) * 3;
     return std::nullopt;
   }

@@ -84,6 +84,7 @@ class Builder {
     s.texture = texture;
     s.u = float(uniform(-3, 3)), s.v = float(uniform(-3, 3));
     s.modulate = color(0, 1.3), s.add = color(-0.05, 0.3);
+    s.depth = float(uniform(1, 8));
     g_.samples.push_back(s);
     return uint32_t(g_.samples.size() - 1);
   }

@@ -5,8 +5,8 @@
 // path a uniform cell's pixels are pinned to (the exact fill).
 
 #include "grid/grid_frame.h"
-#include "render/subsample/sample_path.h"
 #include "render/simd/lanes.h"
+#include "render/subsample/sample_path.h"
 #include "render/subsample/texture_table.h"
 
 namespace paprsek {
@@ -16,6 +16,7 @@ struct PacketRecord {
   SamplePath* paths[N] = {};  // null: the lane is not recorded
   grid::Sample* samples[N] = {};
   const TextureTable* textures = nullptr;
+  Vec3 forward{};  // the camera's axis: a textured sample's depth is along it
 };
 
 /// Exact fill (thesis 3.2.1), the twin of PinnedPolicy: the lanes are

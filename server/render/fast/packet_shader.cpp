@@ -83,7 +83,7 @@ ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active,
   where(hit, color.r) = color.r + bounced.r;
   where(hit, color.g) = color.g + bounced.g;
   where(hit, color.b) = color.b + bounced.b;
-  if (record_ && depth == 0) recordSplit(hit, sp, local, keep, bounced);
+  if (record_ && depth == 0) recordSplit(r, hit, sp, local, keep, bounced);
   return color;
 }
 
@@ -240,8 +240,9 @@ void PacketShader<N>::recordLit(size_t light, vmask<N> lit) const {
 }
 
 template <int N>
-void PacketShader<N>::recordSplit(vmask<N> hit, const SurfacePacket<N>& sp, const LocalLight& local,
-                                  const vfloat<N>& keep, const ColorPacket<N>& bounced) const {
+void PacketShader<N>::recordSplit(const RayPacket<N>& r, vmask<N> hit, const SurfacePacket<N>& sp,
+                                  const LocalLight& local, const vfloat<N>& keep,
+                                  const ColorPacket<N>& bounced) const {
   for (int lane = 0; lane < N; ++lane) {
     grid::Sample* sample = record_->samples[lane];
     if (!sample || !hit[lane]) continue;
@@ -256,6 +257,8 @@ void PacketShader<N>::recordSplit(vmask<N> hit, const SurfacePacket<N>& sp, cons
     sample->add = {local.specular.r[lane] * k + bounced.r[lane],
                    local.specular.g[lane] * k + bounced.g[lane],
                    local.specular.b[lane] * k + bounced.b[lane]};
+    const Vec3 f = record_->forward;
+    sample->depth = r.tMax[lane] * (r.dx[lane] * f.x + r.dy[lane] * f.y + r.dz[lane] * f.z);
   }
 }
 

@@ -77,8 +77,9 @@ class PacketShader {
   void intersect(RayPacket<N>& r, vmask<N> active, int depth, RayKind kind) const;
   void recordHits(const RayPacket<N>& r, vmask<N> active, vmask<N> hit) const;
   void recordLit(size_t light, vmask<N> lit) const;
-  void recordSplit(vmask<N> hit, const SurfacePacket<N>& sp, const LocalLight& local,
-                   const vfloat<N>& keep, const ColorPacket<N>& bounced) const;
+  void recordSplit(const RayPacket<N>& r, vmask<N> hit, const SurfacePacket<N>& sp,
+                   const LocalLight& local, const vfloat<N>& keep,
+                   const ColorPacket<N>& bounced) const;
   void addBounces(const RayPacket<N>& r, vmask<N> hit, const Surface& s, int depth,
                   ColorPacket<N>& color) const;
 

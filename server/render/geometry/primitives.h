@@ -55,6 +55,7 @@ class Plane final : public Solid {
                                TraceCounters& counters) const override;
   void spans(const Ray& ray, SpanList& out, TraceCounters& counters) const override;
   Aabb bounds() const override { return Aabb::infinite(); }
+  bool planarMapping() const override { return true; }
 
   Vec3 point() const { return point_; }
   Vec3 normal() const { return normal_; }

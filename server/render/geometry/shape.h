@@ -31,6 +31,11 @@ class Shape {
 
   /// Non-null when this shape is a closed solid that CSG can combine.
   virtual const Solid* asSolid() const { return nullptr; }
+
+  /// Whether the whole surface is one plane whose texture coordinates are an
+  /// affine function of the point, with no seam: interpolated
+  /// perspective-correct they are exact between any two of its points.
+  virtual bool planarMapping() const { return false; }
 };
 
 /// A closed solid: it can tell where a ray's whole line is inside it, which

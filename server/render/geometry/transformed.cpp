@@ -48,6 +48,8 @@ class Transformed : public Base, public Placement {
     return child()->occluded(toObject(ray), tMin, tMax, counters);
   }
   Aabb bounds() const override { return boundsToWorld(child()->bounds()); }
+  // An affine map keeps a plane a plane and its coordinates affine.
+  bool planarMapping() const override { return child()->planarMapping(); }
 };
 
 using TransformedShape = Transformed<Shape>;

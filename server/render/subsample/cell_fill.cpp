@@ -110,9 +110,12 @@ void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::
                   const TextureTable& textures, uint8_t* image) {
   const Corners q(g, cell);
   const int32_t texture = q.a.texture;
+  // Perspective-correct, as reconstruct.cpp: u / z, v / z and 1 / z blend.
+  const float qa = 1 / q.a.depth, qb = 1 / q.b.depth, qc = 1 / q.c.depth, qd = 1 / q.d.depth;
   fillGroups(g, box, image, [&](const Weights& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
-    const V u = q.blend(k, [](const grid::Sample& s) { return s.u; });
-    const V v = q.blend(k, [](const grid::Sample& s) { return s.v; });
+    const V w = k.blend(qa, qb, qc, qd);
+    const V u = k.blend(q.a.u * qa, q.b.u * qb, q.c.u * qc, q.d.u * qd) / w;
+    const V v = k.blend(q.a.v * qa, q.b.v * qb, q.c.v * qc, q.d.v * qd) / w;
     Vec2 uv[L];
     for (int i = 0; i < n; ++i) uv[i] = {u[i], v[i]};
     Color texel[L] = {};

@@ -26,8 +26,11 @@ struct RecordingPolicy {
   const RenderSettings& settings;
   SamplePath& path;
   grid::Sample& sample;
+  Vec3 forward;    // the camera's axis, along which depth is measured
+  Vec3 primary{};  // the primary ray's direction
 
   std::optional<Hit> nearest(const Ray& ray, TraceCounters& c) {
+    if (path.count == 0) primary = ray.dir;
     std::optional<Hit> hit = queries.nearest(ray, c);
     path.hit(hit ? hit->object + 1 : kMissCode);
     return hit;
@@ -48,6 +51,7 @@ struct RecordingPolicy {
     sample.v = hit.uv.y * m.textureScale.y + m.textureOffset.y;
     sample.modulate = toRgb(local.diffuse * weight);
     sample.add = toRgb(local.specular * weight + bounced);
+    sample.depth = hit.t * dot(primary, forward);
   }
 };
 

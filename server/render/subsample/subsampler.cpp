@@ -27,7 +27,8 @@ constexpr size_t kEdgePixelsPerTask = 64;
 constexpr size_t kCellsPerTask = 16;
 constexpr size_t kClassifyPerTask = 512;
 // Texture coordinates may jump inside a cell (a sphere's seam, a wrapped
-// tile); a cell whose corners' coordinates spread wider than this splits.
+// tile); a cell whose corners' coordinates spread wider than this splits,
+// unless they lie on one plane (Shape::planarMapping).
 constexpr float kMaxUvSpread = 0.5f;
 
 size_t taskCount(size_t items, size_t perTask) { return (items + perTask - 1) / perTask; }
@@ -48,14 +49,15 @@ bool spreadsBeyond(const Corners& s, float limit, Get&& get) {
          channel([](const grid::Rgb& c) { return c.b; }) > limit;
 }
 
-/// Whether one reconstruction rule serves all four corners: none textured,
-/// or all on one texture with coordinates that do not jump inside the cell.
-bool oneRule(const Corners& q) {
-  const int32_t texture = q[0]->texture;
+bool sameTexture(const Corners& q) {
   for (const grid::Sample* s : q)
-    if (s->texture != texture) return false;
-  return texture < 0 || !(spread(q[0]->u, q[1]->u, q[2]->u, q[3]->u) > kMaxUvSpread ||
-                          spread(q[0]->v, q[1]->v, q[2]->v, q[3]->v) > kMaxUvSpread);
+    if (s->texture != q[0]->texture) return false;
+  return true;
+}
+
+bool coordinatesClose(const Corners& q) {
+  return !(spread(q[0]->u, q[1]->u, q[2]->u, q[3]->u) > kMaxUvSpread ||
+           spread(q[0]->v, q[1]->v, q[2]->v, q[3]->v) > kMaxUvSpread);
 }
 
 /// Whether the colours the rule blends (a textured cell's modulating and
@@ -100,8 +102,13 @@ struct Subsampler::Frame {
     const Ray ray = request.camera.ray(x, y, g.width, g.height);
     grid::Sample& sample = self.samples_[index] = {};
     self.paths_[index] = {};
-    detail::RecordingPolicy<Queries> policy{{queries},          world, textures, settings(),
-                                            self.paths_[index], sample};
+    detail::RecordingPolicy<Queries> policy{{queries},
+                                            world,
+                                            textures,
+                                            settings(),
+                                            self.paths_[index],
+                                            sample,
+                                            request.camera.forward()};
     Color c = detail::traceRayWith(policy, world, ray, 0, RayKind::Primary, settings(), counters);
     sample.color = detail::toRgb(c);
     finishSample(index);
@@ -115,6 +122,7 @@ struct Subsampler::Frame {
     s.modulate = grid::quantize(s.modulate);
     s.add = grid::quantize(s.add);
     s.u = grid::quantizeCoordinate(s.u), s.v = grid::quantizeCoordinate(s.v);
+    if (s.texture >= 0) s.depth = grid::quantizeDepth(s.depth);
     self.keys_[index] = layout.key(self.paths_[index]);
   }
 
@@ -127,6 +135,7 @@ struct Subsampler::Frame {
     Color colors[kPointLanes];
     PacketRecord<kPointLanes> record;
     record.textures = &textures;
+    record.forward = request.camera.forward();
     for (int i = 0; i < count; ++i) {
       auto [lx, ly] = self.positions_[first[i]];
       xs[i] = grid::latticeToImage(lx, g.latticeWidth(), g.width);
@@ -389,7 +398,7 @@ bool Subsampler::uniform(const Node& n) const {
   for (int k = 1; k < 4; ++k)
     if (!agree(keys_[c[0]], paths_[c[0]], keys_[c[size_t(k)]], paths_[c[size_t(k)]])) return false;
   const Corners q = cornerSamples(n);
-  if (!oneRule(q)) return false;
+  if (!oneRule(n, q)) return false;
   const float contrast = settings_->subsample.contrast;
   return contrast <= 0 || coloursAgree(q, contrast);
 }
@@ -398,7 +407,19 @@ bool Subsampler::blends(const Node& n) const {
   const SubsampleSettings& s = settings_->subsample;
   if (s.fill != UniformFill::Interpolate || s.edgeContrast <= 0) return false;
   const Corners q = cornerSamples(n);
-  return oneRule(q) && coloursAgree(q, s.edgeContrast);
+  return oneRule(n, q) && coloursAgree(q, s.edgeContrast);
+}
+
+bool Subsampler::oneRule(const Node& n, const Corners& q) const {
+  if (!sameTexture(q)) return false;
+  return q[0]->texture < 0 || coordinatesClose(q) || onOnePlane(n);
+}
+
+bool Subsampler::onOnePlane(const Node& n) const {
+  const uint32_t object = paths_[n.corners[0]].nodes[0].object;
+  for (uint32_t c : n.corners)
+    if (paths_[c].count == 0 || paths_[c].nodes[0].object != object) return false;
+  return object != kMissCode && world_->placedShape(object - 1)->planarMapping();
 }
 
 bool Subsampler::canSplit(const Node& n) const {
@@ -483,6 +504,7 @@ void Subsampler::render(const Queries& queries, const World& world, const FrameR
                         Image8& image, grid::GridFrame& grid, ThreadPool& pool,
                         const CancelToken* cancel, SubsampleStats& stats, TraceCounters& counters) {
   auto sampleStart = Clock::now();
+  world_ = &world;
   start(request, grid);
   Frame<Queries> frame(*this, queries, world, request, pool);
   frame.tracePending();

@@ -57,6 +57,12 @@ class Subsampler {
   /// Whether a cell mixed at the depth limit is interpolated all the same,
   /// its corners' colours agreeing (SubsampleSettings::edgeContrast).
   bool blends(const Node& n) const;
+  /// Whether one reconstruction rule serves all four corners: none
+  /// textured, or all on one texture with coordinates that do not jump
+  /// inside the cell.
+  bool oneRule(const Node& n, const std::array<const grid::Sample*, 4>& corners) const;
+  /// Whether the corners' first hits are all on one planarly mapped object.
+  bool onOnePlane(const Node& n) const;
   bool canSplit(const Node& n) const;
   void split(uint32_t node);
   /// What a cell of the active level becomes: uniform (its fill), split,
@@ -69,6 +75,7 @@ class Subsampler {
   void copyTracedPixels(const Image8& image, grid::GridFrame& grid) const;
 
   const RenderSettings* settings_ = nullptr;
+  const World* world_ = nullptr;
   grid::GridFrame* grid_ = nullptr;
   std::vector<Node> nodes_;
   std::vector<uint32_t> active_, nextActive_;

@@ -121,7 +121,7 @@ TEST(GridCodec, RefusesAGridOfAnotherVersion) {
     decodeGrid(zstdCompress(raw, "test"));
     FAIL() << "a version 1 grid decoded";
   } catch (const GridCodecError& e) {
-    EXPECT_NE(std::string(e.what()).find("version 1, expected 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("version 1, expected 4"), std::string::npos) << e.what();
   }
 }
 

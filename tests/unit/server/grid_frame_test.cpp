@@ -71,6 +71,35 @@ TEST(Reconstruct, CornerFillAndTracedPixels) {
   EXPECT_EQ(image[(1 * 4 + 3) * 3 + 2], 60);
 }
 
+/// A texture whose red channel is u / 4 and green v / 4.
+struct CoordinateTexture final : TextureSource {
+  Rgb sample(int32_t, float u, float v) const override { return {u / 4, v / 4, 0}; }
+};
+
+TEST(Reconstruct, TexturedCellsInterpolateCoordinatesPerspectiveCorrect) {
+  // One cell over 4 x 2 pixels whose right edge is three times as deep as
+  // its left: on a plane, u / depth and 1 / depth are affine across the
+  // image, so u at a pixel is their blends' ratio, not u's own blend.
+  GridFrame g = splitCell();
+  g.depth = 0;
+  g.samples = {g.samples[0], g.samples[2], g.samples[6], g.samples[8]};
+  g.cells = {{0, 0, 0, CellFill::Textured, {0, 1, 2, 3}}};
+  const float u[4] = {0, 4, 0, 4}, depth[4] = {1, 3, 1, 3};
+  for (size_t k = 0; k < 4; ++k) {
+    Sample& s = g.samples[k];
+    s.texture = 0, s.u = u[k], s.v = 0, s.depth = depth[k], s.modulate = {1, 1, 1};
+  }
+  ASSERT_EQ(validate(g), std::nullopt);
+  const CoordinateTexture texture;
+  std::vector<uint8_t> image;
+  reconstruct(g, &texture, image);
+  for (int x = 0; x < 4; ++x) {
+    const float fx = (x + 0.5f) / 4, q = (1 - fx) / 1 + fx / 3;
+    EXPECT_EQ(image[size_t(x) * 3], channelByte(4 * fx / 3 / q / 4)) << x;
+    EXPECT_NE(image[size_t(x) * 3], channelByte(fx)) << x;  // the blend of u alone
+  }
+}
+
 TEST(Validate, NamesWhatIsWrong) {
   GridFrame g = splitCell();
   g.cells.pop_back();
@@ -87,6 +116,10 @@ TEST(Validate, NamesWhatIsWrong) {
   g = splitCell();
   g.cells[0].fill = CellFill::Textured;
   EXPECT_NE(validate(g)->find("no texture"), std::string::npos);
+  for (uint32_t k : g.cells[0].corners) g.samples[k].texture = 0, g.samples[k].depth = 1;
+  EXPECT_EQ(validate(g), std::nullopt);
+  g.samples[g.cells[0].corners[kBottomRight]].depth = 0;
+  EXPECT_NE(validate(g)->find("no depth"), std::string::npos);
   g = splitCell();
   std::swap(g.cells[1], g.cells[2]);
   EXPECT_NE(validate(g)->find("not the leaf expected"), std::string::npos);

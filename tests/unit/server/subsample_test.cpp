@@ -167,6 +167,54 @@ TEST(Subsample, ReflectionBoundarySplits) {
   EXPECT_GT(cellCount(mirror, r), cellCount(matteFloor, r) + 20);
 }
 
+/// The spread of a cell's corners' texture coordinates, the wider of u's and v's.
+float coordinateSpread(const grid::GridFrame& g, const grid::Cell& c) {
+  float lo[2] = {1e30f, 1e30f}, hi[2] = {-1e30f, -1e30f};
+  for (uint32_t k : c.corners) {
+    const grid::Sample& s = g.samples[k];
+    lo[0] = std::min(lo[0], s.u), hi[0] = std::max(hi[0], s.u);
+    lo[1] = std::min(lo[1], s.v), hi[1] = std::max(hi[1], s.v);
+  }
+  return std::max(hi[0] - lo[0], hi[1] - lo[1]);
+}
+
+TEST(Subsample, ARecedingTexturedPlaneIsInterpolatedPerspectiveCorrect) {
+  // A checkered floor to the horizon: far away a cell spans many checks,
+  // yet on a plane the perspective-correct rule gives each pixel its exact
+  // coordinates, so such cells are interpolated and match full quality.
+  // A checkered ball beside it keeps the seam rule.
+  auto scene = floorScene({{"sun", {0, 50, 10}, {1, 1, 1}, 1, {}}});
+  auto checks =
+      std::make_shared<CheckerTexture>(Color{0.9f, 0.9f, 0.9f}, Color{0.1f, 0.2f, 0.1f}, 1);
+  scene->materials[0].texture = scene->materials[1].texture = checks;
+  FrameRequest r = request(true, 2);
+  r.camera = *Camera::lookAt({0, 1.5f, 6}, {0, 0.5f, -20}, {0, 1, 0}, 60);
+  r.settings.subsample.contrast = 0.1f;
+  Renderer renderer(scene);
+  auto pool = makeThreadPool(2);
+  FrameBuffers out;
+  const FrameStats stats = renderer.render(r, out, *pool);
+  size_t wide = 0;
+  for (const grid::Cell& c : out.grid.cells) {
+    if (c.fill != grid::CellFill::Textured || coordinateSpread(out.grid, c) <= 0.5f) continue;
+    ++wide;
+    EXPECT_EQ(renderer.subsampler().sampleObject(c.corners[grid::kTopLeft]), 0);  // the floor
+  }
+  EXPECT_GT(wide, 20u);
+  EXPECT_LT(stats.subsample->pixelsTraced, size_t(kW * kH) / 10);
+  FrameRequest full = r;
+  full.settings.subsample.enabled = false;
+  FrameBuffers reference;
+  renderer.render(full, reference, *pool);
+  EXPECT_GT(psnr(out.image, reference.image), 30.0);
+  // Without the depths, u and v blended as they are bend the checks.
+  for (grid::Sample& s : out.grid.samples) s.depth = 1;
+  TextureTable textures(*scene);
+  Image8 bent(kW, kH);
+  grid::reconstruct(out.grid, &textures, bent.pixels);
+  EXPECT_LT(psnr(bent, reference.image), psnr(out.image, reference.image) - 3);
+}
+
 TEST(Subsample, ExactFillEqualsFullQualityWhereNothingFallsBetweenSamples) {
   auto scene = floorScene({{"key", {-3, 9, 2}, {1, 0.9f, 0.8f}, 1, {}},
                            {"fill", {4, 6, -2}, {0.3f, 0.4f, 0.9f}, 0.6f, {}}},
