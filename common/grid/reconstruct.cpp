@@ -40,14 +40,38 @@ void forEachPixel(const GridFrame& grid, const Cell& cell, uint8_t* image, Pixel
   }
 }
 
+/// A cell's corner samples.
+struct Corners {
+  const Sample &a, &b, &c, &d;
+  Corners(const GridFrame& g, const Cell& cell)
+      : a(g.samples[cell.corners[kTopLeft]]),
+        b(g.samples[cell.corners[kTopRight]]),
+        c(g.samples[cell.corners[kBottomLeft]]),
+        d(g.samples[cell.corners[kBottomRight]]) {}
+};
+
+void texturedCell(const GridFrame& grid, const Cell& cell, const TextureSource& textures,
+                  uint8_t* image) {
+  const Corners corners(grid, cell);
+  const Sample &a = corners.a, &b = corners.b, &c = corners.c, &d = corners.d;
+  // Perspective-correct: u / depth, v / depth and 1 / depth blend bilinearly.
+  const float qa = 1 / a.depth, qb = 1 / b.depth, qc = 1 / c.depth, qd = 1 / d.depth;
+  forEachPixel(grid, cell, image, [&](const Weights& k) {
+    const float q = k.blend(qa, qb, qc, qd);
+    const float u = k.blend(a.u * qa, b.u * qb, c.u * qc, d.u * qd) / q;
+    const float v = k.blend(a.v * qa, b.v * qb, c.v * qc, d.v * qd) / q;
+    return textures.sample(a.texture, u, v) *
+               k.blend(a.modulate, b.modulate, c.modulate, d.modulate) +
+           k.blend(a.add, b.add, c.add, d.add);
+  });
+}
+
 }  // namespace
 
 void reconstructCell(const GridFrame& grid, const Cell& cell, const TextureSource* textures,
                      uint8_t* image) {
-  const Sample& a = grid.samples[cell.corners[kTopLeft]];
-  const Sample& b = grid.samples[cell.corners[kTopRight]];
-  const Sample& c = grid.samples[cell.corners[kBottomLeft]];
-  const Sample& d = grid.samples[cell.corners[kBottomRight]];
+  const Corners corners(grid, cell);
+  const Sample &a = corners.a, &b = corners.b, &c = corners.c, &d = corners.d;
   switch (cell.fill) {
     case CellFill::Interpolate:
       forEachPixel(grid, cell, image,
@@ -55,19 +79,8 @@ void reconstructCell(const GridFrame& grid, const Cell& cell, const TextureSourc
       break;
     case CellFill::Textured:
       if (!textures) throw std::invalid_argument("grid: a textured cell needs its textures");
-      {
-        // Perspective-correct: u / z, v / z and 1 / z blend bilinearly.
-        const float qa = 1 / a.depth, qb = 1 / b.depth, qc = 1 / c.depth, qd = 1 / d.depth;
-        forEachPixel(grid, cell, image, [&](const Weights& k) {
-          const float q = k.blend(qa, qb, qc, qd);
-          const float u = k.blend(a.u * qa, b.u * qb, c.u * qc, d.u * qd) / q;
-          const float v = k.blend(a.v * qa, b.v * qb, c.v * qc, d.v * qd) / q;
-          return textures->sample(a.texture, u, v) *
-                     k.blend(a.modulate, b.modulate, c.modulate, d.modulate) +
-                 k.blend(a.add, b.add, c.add, d.add);
-        });
-        break;
-      }
+      texturedCell(grid, cell, *textures, image);
+      break;
     case CellFill::Corner:
       forEachPixel(grid, cell, image, [&](const Weights&) { return a.color; });
       break;
