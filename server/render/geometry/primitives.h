@@ -79,6 +79,7 @@ class Triangle final : public Shape {
   std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax,
                                TraceCounters& counters) const override;
   Aabb bounds() const override;
+  bool planarMapping() const override { return true; }  // uv: the vertices' blended
 
   const std::array<Vec3, 3>& vertices() const { return v_; }
   uint32_t material() const { return material_; }

@@ -258,6 +258,17 @@ TEST(Plane, IntersectAgreesWithSpans) {
   EXPECT_FALSE(p.bounds().isFinite());
 }
 
+TEST(Shapes, OnlyPlanesAndTrianglesMapTextureCoordinatesPlanarly) {
+  // Their coordinates are affine over one plane, so perspective-correct
+  // interpolation is exact between any two points (the adaptive grid).
+  auto plane = std::make_shared<Plane>(Vec3{0, 1, 0}, Vec3{0, 1, 0}, 0);
+  EXPECT_TRUE(plane->planarMapping());
+  EXPECT_TRUE(transformShape(plane, Transform::translation({1, 2, 3}))->planarMapping());
+  EXPECT_TRUE(Triangle({Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}}, 0).planarMapping());
+  EXPECT_FALSE(Sphere({0, 0, 0}, 1, 0).planarMapping());
+  EXPECT_FALSE(Box({0, 0, 0}, {1, 1, 1}, 0).planarMapping());  // six faces
+}
+
 // -------------------------------------------------------------- Triangle
 
 TEST(Triangle, HitHasKnownTNormalAndBarycentricUv) {
