@@ -13,6 +13,7 @@
 #include "grid/reconstruct.h"
 #include "render/core/renderer.h"
 #include "render/geometry/primitives.h"
+#include "render/geometry/transformed.h"
 #include "render/scene/scene_loader.h"
 #include "render/subsample/quality.h"
 #include "render/subsample/texture_table.h"
@@ -182,8 +183,12 @@ TEST(Subsample, ARecedingTexturedPlaneIsInterpolatedPerspectiveCorrect) {
   // A checkered floor to the horizon: far away a cell spans many checks,
   // yet on a plane the perspective-correct rule gives each pixel its exact
   // coordinates, so such cells are interpolated and match full quality.
-  // A checkered ball beside it keeps the seam rule.
+  // A checkered ball, turned so that its seam faces the camera, keeps the
+  // seam rule.
   auto scene = floorScene({{"sun", {0, 50, 10}, {1, 1, 1}, 1, {}}});
+  scene->objects[1].shape =
+      transformShape(std::make_shared<Sphere>(Vec3{0, 0, 0}, 1, 1),
+                     Transform::rotation({0, 1, 0}, -90).then(Transform::translation({0, 1, 0})));
   auto checks =
       std::make_shared<CheckerTexture>(Color{0.9f, 0.9f, 0.9f}, Color{0.1f, 0.2f, 0.1f}, 1);
   scene->materials[0].texture = scene->materials[1].texture = checks;
