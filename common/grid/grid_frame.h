@@ -76,4 +76,14 @@ struct GridFrame {
   bool operator==(const GridFrame&) const = default;
 };
 
+/// A leaf cell's four corner samples by name, as the reconstruction reads them.
+struct CellCorners {
+  const Sample &a, &b, &c, &d;  // top left, top right, bottom left, bottom right
+  CellCorners(const GridFrame& g, const Cell& cell)
+      : a(g.samples[cell.corners[kTopLeft]]),
+        b(g.samples[cell.corners[kTopRight]]),
+        c(g.samples[cell.corners[kBottomLeft]]),
+        d(g.samples[cell.corners[kBottomRight]]) {}
+};
+
 }  // namespace paprsek::grid

@@ -40,19 +40,9 @@ void forEachPixel(const GridFrame& grid, const Cell& cell, uint8_t* image, Pixel
   }
 }
 
-/// A cell's corner samples.
-struct Corners {
-  const Sample &a, &b, &c, &d;
-  Corners(const GridFrame& g, const Cell& cell)
-      : a(g.samples[cell.corners[kTopLeft]]),
-        b(g.samples[cell.corners[kTopRight]]),
-        c(g.samples[cell.corners[kBottomLeft]]),
-        d(g.samples[cell.corners[kBottomRight]]) {}
-};
-
 void texturedCell(const GridFrame& grid, const Cell& cell, const TextureSource& textures,
                   uint8_t* image) {
-  const Corners corners(grid, cell);
+  const CellCorners corners(grid, cell);
   const Sample &a = corners.a, &b = corners.b, &c = corners.c, &d = corners.d;
   // Perspective-correct: u / depth, v / depth and 1 / depth blend bilinearly.
   const float qa = 1 / a.depth, qb = 1 / b.depth, qc = 1 / c.depth, qd = 1 / d.depth;
@@ -70,7 +60,7 @@ void texturedCell(const GridFrame& grid, const Cell& cell, const TextureSource& 
 
 void reconstructCell(const GridFrame& grid, const Cell& cell, const TextureSource* textures,
                      uint8_t* image) {
-  const Corners corners(grid, cell);
+  const CellCorners corners(grid, cell);
   const Sample &a = corners.a, &b = corners.b, &c = corners.c, &d = corners.d;
   switch (cell.fill) {
     case CellFill::Interpolate:

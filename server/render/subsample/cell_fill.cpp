@@ -81,13 +81,8 @@ PAPRSEK_SIMD_INLINE void fillGroups(const grid::GridFrame& g, const grid::CellBo
 
 float component(const grid::Rgb& c, int a) { return a == 0 ? c.r : (a == 1 ? c.g : c.b); }
 
-struct Corners {
-  const grid::Sample &a, &b, &c, &d;
-  Corners(const grid::GridFrame& g, const grid::Cell& cell)
-      : a(g.samples[cell.corners[grid::kTopLeft]]),
-        b(g.samples[cell.corners[grid::kTopRight]]),
-        c(g.samples[cell.corners[grid::kBottomLeft]]),
-        d(g.samples[cell.corners[grid::kBottomRight]]) {}
+struct Corners : grid::CellCorners {
+  using CellCorners::CellCorners;
   template <class Get>
   PAPRSEK_SIMD_INLINE V blend(const Weights& k, Get&& get) const {
     return k.blend(get(a), get(b), get(c), get(d));
