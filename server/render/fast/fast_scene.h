@@ -52,9 +52,11 @@ struct ShadowHints {
   /// occluder found, or cleared when it blocked none of the lanes
   /// (kNoPrimitive to start).
   int32_t* blocker = nullptr;
-  /// Shadow volumes: the light the rays go to. A plane can only block a
-  /// ray whose origin lies on the other side of it from the light, so
-  /// the others skip it.
+  /// Shadow volumes: the light the rays go to, from points kRayEpsilon off
+  /// their surfaces (along the normal) in the directions from those points
+  /// to the light. A plane can only block a ray whose origin lies on the
+  /// other side of it from the light, and a sphere one whose direction seen
+  /// from the light lies in the sphere's cone from there; the others skip it.
   const Vec3* light = nullptr;
 };
 

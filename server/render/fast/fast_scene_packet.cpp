@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "render/core/tracer.h"
 #include "render/fast/packet_kernels.h"
 #include "render/fast/packet_walk.h"
 
@@ -23,6 +24,26 @@ vmask<N> acrossPlane(const RayPacket<N>& r, const fast::Primitive& plane, Vec3 l
   if (lightSide > 0) return side <= 0;
   if (lightSide < 0) return side >= 0;
   return side == side;  // the light is on the plane: every lane may cross
+}
+
+/// The lanes of `lanes` whose way to `light` may cross the sphere: those
+/// whose direction seen from the light lies in the sphere's cone from there
+/// (thesis 3.1.5, shadow volumes). The ray starts off its point by up to
+/// kRayEpsilon and the rounding of the test is allowed for, so no lane the
+/// sphere blocks is dropped; a light inside or at the sphere keeps every lane.
+template <int N>
+vmask<N> inSphereCone(const RayPacket<N>& r, vmask<N> lanes, Vec3 center, float radius,
+                      Vec3 light) {
+  const Vec3 toCenter = center - light;
+  const float d2 = dot(toCenter, toCenter), rr = radius + 2 * kRayEpsilon;
+  if (!(d2 > 1.01f * rr * rr)) return lanes;
+  // Seen from the light the direction is -d: in the cone when the cosine to
+  // the centre, k / (|d| |toCenter|), exceeds that of the cone's half-angle,
+  // sqrt(1 - rr^2 / d2).
+  const vfloat<N> k = -(r.dx * toCenter.x + r.dy * toCenter.y + r.dz * toCenter.z);
+  const vfloat<N> dd = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
+  constexpr float kSlack = 1e-5f;  // of d2: the rounding of d2, k and dd
+  return lanes && k > 0 && k * k >= ((1 - kSlack) * d2 - rr * rr) * dd;
 }
 
 /// The largest extent of an axis over the active lanes' points.
@@ -158,8 +179,13 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
     const RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
     forEachLeaf(part, walked, open, [&](LeafSlots prims, vmask<N> reach) {
       for (uint32_t index : prims) {
-        record(slotBlocks(part, index, pre, walked, reach && !blocked, c),
-               fast::primitiveId(pi, false, index));
+        vmask<N> lanes = reach && !blocked;
+        const fast::PackedPrimitive& packed = part.packed[index];
+        if (hints.light && packed.kind == fast::PackedPrimitive::Sphere) {
+          lanes = inSphereCone(r, lanes, packed.a, packed.e1.x, *hints.light);
+          if (stdx::none_of(lanes)) continue;
+        }
+        record(slotBlocks(part, index, pre, walked, lanes, c), fast::primitiveId(pi, false, index));
         if (done(reach)) break;
       }
       return blocked;

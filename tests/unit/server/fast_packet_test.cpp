@@ -5,7 +5,9 @@
 #include <random>
 
 #include "render/core/camera.h"
+#include "render/core/tracer.h"
 #include "render/fast/fast_scene.h"
+#include "render/geometry/primitives.h"
 #include "render/scene/scene_loader.h"
 
 namespace paprsek {
@@ -115,6 +117,72 @@ void checkShadowsToALight(const char* name) {
   EXPECT_GT(blockedLanes, 0) << name;
   EXPECT_LT(blockedLanes, lanes) << name;
   EXPECT_LE(mismatches, lanes / 1000) << name << ": of " << lanes << " lanes";
+}
+
+/// The scene's first sphere, for lights placed at it.
+const Sphere& firstSphere(const Scene& scene) {
+  for (const SceneObject& o : scene.objects)
+    if (auto* s = dynamic_cast<const Sphere*>(o.shape.get())) return *s;
+  throw std::runtime_error("no sphere");
+}
+
+/// Shadow volumes (ShadowHints::light) only skip tests that cannot block:
+/// the same lanes are blocked with and without them, for rays cast as the
+/// shader casts them (from points up to kRayEpsilon off the surface, in
+/// the direction from the surface point to the light), with the light
+/// where the scene has it, just outside a sphere and inside it. Fewer
+/// primitives are tested with them.
+template <int N>
+void checkShadowVolumes(const char* name) {
+  Scene scene = loadScene(kScenes / (std::string(name) + ".json"));
+  const Sphere& sphere = firstSphere(scene);
+  const Vec3 outward = normalize(Vec3{0.3f, 1, -0.2f});
+  const Vec3 lights[] = {scene.lights.at(0).position,
+                         sphere.center() + outward * (sphere.radius() * 1.002f),
+                         sphere.center() + outward * (sphere.radius() * 0.5f)};
+  const CameraSpec& cs = scene.camera;
+  auto camera = Camera::lookAt(cs.eye, cs.target, cs.up, cs.fovY);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> unit(0, 1), signed1(-1, 1);
+  for (const Vec3 light : lights) {
+    scene.lights.at(0).position = light;
+    World world(scene, 0);
+    FastScene fast(world, {});
+    TraceCounters primaries, plain, hinted;
+    int lanes = 0, blockedLanes = 0, mismatches = 0;
+    for (int block = 0; block < 300; ++block) {
+      RayPacket<N> primary, shadow;
+      const float bx = unit(rng) * 300, by = unit(rng) * 220;
+      for (int lane = 0; lane < N; ++lane)
+        primary.set(lane, camera->ray(bx + float(lane % 4), by + float(lane / 4), 320, 240));
+      fast.intersect(primary, vmask<N>(true), primaries);
+      const vmask<N> hit = toFloatMask<N>(primary.prim != kNoPrimitive);
+      for (int lane = 0; lane < N; ++lane) {
+        const Ray r = primary.ray(lane);
+        const Vec3 point = r.origin + r.dir * (hit[lane] ? float(primary.tMax[lane]) : 1.0f);
+        const Vec3 off = normalize(Vec3{signed1(rng), signed1(rng), signed1(rng)});
+        const float distance = length(light - point);
+        shadow.set(lane, {point + off * (kRayEpsilon * unit(rng)), (light - point) / distance});
+        shadow.tMax[lane] = distance - kRayEpsilon;
+      }
+      const vmask<N> without = fast.occluded(shadow, hit, plain);
+      ShadowHints hints;
+      hints.light = &light;
+      const vmask<N> with = fast.occluded(shadow, hit, hinted, hints);
+      for (int lane = 0; lane < N; ++lane) {
+        lanes += hit[lane];
+        blockedLanes += bool(without[lane]);
+        mismatches += without[lane] != with[lane];
+      }
+    }
+    EXPECT_EQ(mismatches, 0) << name << ": of " << lanes << " lanes";
+    EXPECT_GT(blockedLanes, 0) << name;
+    EXPECT_LT(hinted.intersectionTests, plain.intersectionTests) << name;
+  }
+}
+
+TYPED_TEST(PacketQueries, ShadowVolumesKeepEveryBlockedLane) {
+  for (const char* name : {"spheres", "mirrors"}) checkShadowVolumes<TypeParam::value>(name);
 }
 
 TYPED_TEST(PacketQueries, ShadowRaysToALightAgreeWithSingleRays) {
