@@ -69,7 +69,7 @@ ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active,
   }
 
   const int pinnedNode = pin_ ? followPin(r, active, hit) : -1;
-  Surface s{};  // lanes without a hit stay zero
+  Surface s;  // every lane set by gather (zeroing it cost a 1.6 KB memset a packet)
   SurfacePacket<N> sp;
   gather(r, hit, s, sp);
   if (record_) recordHits(r, active, hit);
@@ -107,35 +107,36 @@ void PacketShader<N>::gather(const RayPacket<N>& r, vmask<N> hit, Surface& s,
   where(dn > 0, s.nx) = -sp.nx;
   where(dn > 0, s.ny) = -sp.ny;
   where(dn > 0, s.nz) = -sp.nz;
-  // Material constants, once per distinct material in the packet.
+  // Material constants, once per distinct material in the packet. The
+  // first material fills every lane, so that lanes without a hit hold
+  // ordinary numbers; the others replace their own lanes.
   vimask<N> remaining = toIntMask<N>(hit);
-  while (stdx::any_of(remaining)) {
+  for (bool first = true; stdx::any_of(remaining); first = false) {
     const int32_t id = sp.material[stdx::find_first_set(remaining)];
     const vimask<N> same = remaining && sp.material == id;
     remaining = remaining && !same;
-    const vmask<N> lanes = toFloatMask<N>(same);
+    const vmask<N> lanes = first ? vmask<N>(true) : toFloatMask<N>(same);
     const Material& m = world_.material(uint32_t(id));
+    auto set = [&](vfloat<N>& field, float value) PAPRSEK_SIMD_INLINE_LAMBDA {
+      if (first)
+        field = value;
+      else
+        where(lanes, field) = value;
+    };
     if (m.texture && settings_.textures) {
+      if (first) s.cr = s.cg = s.cb = 0.0f;
       for (int lane = 0; lane < N; ++lane) {
-        if (!lanes[lane]) continue;
+        if (!same[lane]) continue;
         const Color c = m.surfaceColor({sp.u[lane], sp.v[lane]}, true);
         s.cr[lane] = c.x, s.cg[lane] = c.y, s.cb[lane] = c.z;
       }
     } else {
-      where(lanes, s.cr) = m.color.x;
-      where(lanes, s.cg) = m.color.y;
-      where(lanes, s.cb) = m.color.z;
+      set(s.cr, m.color.x), set(s.cg, m.color.y), set(s.cb, m.color.z);
     }
-    where(lanes, s.sr) = m.specularColor.x;
-    where(lanes, s.sg) = m.specularColor.y;
-    where(lanes, s.sb) = m.specularColor.z;
-    where(lanes, s.ka) = m.ambient;
-    where(lanes, s.kd) = m.diffuse;
-    where(lanes, s.ks) = m.specular;
-    where(lanes, s.shininess) = m.shininess;
-    where(lanes, s.kr) = m.reflectivity;
-    where(lanes, s.kt) = m.transparency;
-    where(lanes, s.ior) = m.ior;
+    set(s.sr, m.specularColor.x), set(s.sg, m.specularColor.y), set(s.sb, m.specularColor.z);
+    set(s.ka, m.ambient), set(s.kd, m.diffuse), set(s.ks, m.specular);
+    set(s.shininess, m.shininess), set(s.kr, m.reflectivity), set(s.kt, m.transparency);
+    set(s.ior, m.ior);
   }
 }
 
