@@ -78,7 +78,9 @@ size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, 
       where(pin.lanes, px) = laneX + (float(bx) + 0.5f);
       where(pin.lanes, py) = laneY + (float(by) + 0.5f);
       const RayPacket<N> rays = primaryRays<N>(request_.camera, px, py, s.width, s.height);
-      aim(px, py);
+      // Pinned rays test the path's objects alone, not the tile's list:
+      // without a footprint the few that cannot (mesh triangles) walk the BVH.
+      shader_.footprint({});
       shader_.pin(&pin);
       const ColorPacket<N> c = shader_.trace(rays, pin.lanes, 0, RayKind::Primary);
       shader_.pin(nullptr);
