@@ -72,8 +72,8 @@ void FastTracer::renderPackets(const TileRect& tile, Image8& image, TraceCounter
         }
       sum.r *= inv, sum.g *= inv, sum.b *= inv;
       const PacketBytes<N> bytes(sum);
-      for (int lane = 0; lane < N; ++lane)
-        if (inside[lane]) bytes.store(lane, image.at(bx + lane % bw, by + lane / bw));
+      const int columns = std::min(bw, tile.x1 - bx), rows = std::min(bh, tile.y1 - by);
+      for (int j = 0; j < rows; ++j) bytes.storeRow(j * bw, columns, image.at(bx, by + j));
     }
 }
 

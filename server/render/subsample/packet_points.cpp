@@ -86,6 +86,10 @@ size_t PointTracer::tracePinned(const SamplePath& path, int x0, int y0, int x1, 
       shader_.pin(nullptr);
       const vmask<N> followed = pin.followed();
       const PacketBytes<N> bytes(c);
+      if (stdx::all_of(followed || !pin.lanes)) {  // the usual case: no pixel strayed
+        for (int j = 0; j < bh; ++j) bytes.storeRow(j * bw, w, image.at(bx, by + j));
+        continue;
+      }
       float xs[N], ys[N];
       uint8_t* strayed[N];
       int n = 0;

@@ -54,5 +54,29 @@ TEST(PacketBytes, EqualToByteOnEveryLane) {
   }
 }
 
+// A row of lanes lands as RGB bytes side by side; the byte after the row
+// (another cell's, perhaps being written by another thread) is not touched.
+TEST(PacketBytes, RowsLandInPlaceAndTouchNothingPast) {
+  constexpr int N = 16;
+  ColorPacket<N> c;
+  for (int lane = 0; lane < N; ++lane) {
+    c.r[lane] = float(lane) / 255.0f;
+    c.g[lane] = float(lane + 100) / 255.0f;
+    c.b[lane] = float(lane + 200) / 255.0f;
+  }
+  const PacketBytes<N> bytes(c);
+  for (int first = 0; first < N; first += 4)
+    for (int count = 1; first + count <= N; ++count) {
+      std::vector<uint8_t> row(size_t(count) * 3 + 4, 0xee);
+      bytes.storeRow(first, count, row.data());
+      for (int i = 0; i < count; ++i) {
+        EXPECT_EQ(row[size_t(i) * 3], first + i);
+        EXPECT_EQ(row[size_t(i) * 3 + 1], first + i + 100);
+        EXPECT_EQ(row[size_t(i) * 3 + 2], first + i + 200);
+      }
+      for (size_t k = size_t(count) * 3; k < row.size(); ++k) EXPECT_EQ(row[k], 0xee);
+    }
+}
+
 }  // namespace
 }  // namespace paprsek
