@@ -58,13 +58,16 @@ float spreadOf(const vfloat<N>& x, const vfloat<N>& y, const vfloat<N>& z, vmask
 /// Shadow rays towards one point light end about at one point. Walked from
 /// there, the packet is narrower (PacketInterval::checkLanes) and the walk
 /// tests whole nodes more often than lanes; whether a segment is blocked
-/// does not depend on its way. False when the ends are no closer together
-/// than the origins, or a lane is unbounded.
+/// does not depend on its way. False when a lane is unbounded, or, unless
+/// the rays are known to end at one light (`toLight`), when the ends are no
+/// closer together than the origins (their spreads cost twelve reductions
+/// over the lanes, a fifth of a shadow packet's walk with 16 lanes).
 template <int N>
-bool fromCloserEnds(const RayPacket<N>& r, vmask<N> active, RayPacket<N>& out) {
+bool fromCloserEnds(const RayPacket<N>& r, vmask<N> active, bool toLight, RayPacket<N>& out) {
   if (!stdx::all_of(!active || r.tMax < std::numeric_limits<float>::infinity())) return false;
   out.ox = r.ox + r.dx * r.tMax, out.oy = r.oy + r.dy * r.tMax, out.oz = r.oz + r.dz * r.tMax;
-  if (spreadOf<N>(out.ox, out.oy, out.oz, active) >= spreadOf<N>(r.ox, r.oy, r.oz, active))
+  if (!toLight &&
+      spreadOf<N>(out.ox, out.oy, out.oz, active) >= spreadOf<N>(r.ox, r.oy, r.oz, active))
     return false;
   out.dx = -r.dx, out.dy = -r.dy, out.dz = -r.dz;
   out.tMin = 0.0f, out.tMax = r.tMax - r.tMin;
@@ -175,7 +178,8 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
       blocked = blocked || occludedLanes(r, open, pi, c);
       continue;
     }
-    if (!fromEnds && !part.testWhole) fromEnds = fromCloserEnds(r, open, reversed);
+    if (!fromEnds && !part.testWhole)
+      fromEnds = fromCloserEnds(r, open, hints.light != nullptr, reversed);
     const RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
     forEachLeaf(part, walked, open, [&](LeafSlots prims, vmask<N> reach) {
       for (uint32_t index : prims) {
