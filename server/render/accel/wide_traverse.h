@@ -47,14 +47,14 @@ template <int N>
 float laneMin(const vfloat<N>& v, vmask<N> active) {
   vfloat<N> x(kWideMiss);
   where(active, x) = v;
-  return stdx::hmin(x);
+  return vhmin(x);
 }
 
 template <int N>
 float laneMax(const vfloat<N>& v, vmask<N> active) {
   vfloat<N> x(-kWideMiss);
   where(active, x) = v;
-  return stdx::hmax(x);
+  return vhmax(x);
 }
 
 using WideLanes = vfloat<WideNode::kWidth>;

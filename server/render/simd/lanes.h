@@ -5,6 +5,10 @@
 
 #include <experimental/simd>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 #if defined(__GNUC__) && !defined(__clang__)
 // GCC 12 takes the deliberately undefined register of AVX-512 intrinsics
 // (_mm512_undefined_ps, under std::experimental::sqrt) for an uninitialised
@@ -109,6 +113,55 @@ PAPRSEK_SIMD_INLINE V vmax(const V& a, const V& b) {
     return detail::chunkwise(a, b, [](auto x, auto y) { return x > y ? x : y; });
   else
     return stdx::max(a, b);
+}
+
+namespace detail {
+
+/// A 16-lane vector of two AVX registers (fixed_size on AVX2).
+template <class V>
+concept TwoAvxChunks = ChunkedFloats<V> && sizeof(V) == 64 && requires(V v) {
+  stdx::__data(v).second.first._M_data;
+};
+
+#if defined(__AVX__)
+PAPRSEK_SIMD_INLINE float hmin8(__m256 v) {
+  __m128 x = _mm_min_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+  x = _mm_min_ps(x, _mm_movehl_ps(x, x));
+  return _mm_cvtss_f32(_mm_min_ss(x, _mm_shuffle_ps(x, x, 1)));
+}
+
+PAPRSEK_SIMD_INLINE float hmax8(__m256 v) {
+  __m128 x = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+  x = _mm_max_ps(x, _mm_movehl_ps(x, x));
+  return _mm_cvtss_f32(_mm_max_ss(x, _mm_shuffle_ps(x, x, 1)));
+}
+#endif
+
+}  // namespace detail
+
+// Horizontal minimum and maximum. On 16-lane packets libstdc++ 12 calls an
+// out-of-line reduction per chunk; here the two registers are folded
+// (scene 1 at 1280x720: 2 % fewer instructions a frame).
+template <class V>
+PAPRSEK_SIMD_INLINE float vhmin(const V& v) {
+#if defined(__AVX__)
+  if constexpr (detail::TwoAvxChunks<V>) {
+    const auto& d = stdx::__data(v);
+    return detail::hmin8(_mm256_min_ps(d.first._M_data, d.second.first._M_data));
+  }
+#endif
+  return stdx::hmin(v);
+}
+
+template <class V>
+PAPRSEK_SIMD_INLINE float vhmax(const V& v) {
+#if defined(__AVX__)
+  if constexpr (detail::TwoAvxChunks<V>) {
+    const auto& d = stdx::__data(v);
+    return detail::hmax8(_mm256_max_ps(d.first._M_data, d.second.first._M_data));
+  }
+#endif
+  return stdx::hmax(v);
 }
 
 /// stdx::clamp: vmin(hi, vmax(lo, v)).

@@ -64,5 +64,25 @@ TEST(SimdMath, Log2AndExp2AtExactPoints) {
   EXPECT_EQ(p[3], 0.0f);
 }
 
+// The folded reductions of 16-lane packets give the library's on every
+// width, wherever the extreme lane is.
+template <int N>
+void checkReductions() {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-100, 100);
+  for (int round = 0; round < 200; ++round) {
+    vfloat<N> v([&](int) { return u(rng); });
+    v[round % N] = round % 2 ? 1e30f : -1e30f;
+    EXPECT_EQ(vhmin(v), stdx::hmin(v));
+    EXPECT_EQ(vhmax(v), stdx::hmax(v));
+  }
+}
+
+TEST(SimdMath, HorizontalMinimumAndMaximumOfEveryWidth) {
+  checkReductions<4>();
+  checkReductions<8>();
+  checkReductions<16>();
+}
+
 }  // namespace
 }  // namespace paprsek
