@@ -186,6 +186,7 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
         vmask<N> lanes = reach && !blocked;
         const fast::PackedPrimitive& packed = part.packed[index];
         if (hints.light && packed.kind == fast::PackedPrimitive::Sphere) {
+          // The rays as cast (`walked` may run from the light's end).
           lanes = inSphereCone(r, lanes, packed.a, packed.e1.x, *hints.light);
           if (stdx::none_of(lanes)) continue;
         }
