@@ -115,7 +115,7 @@ void PacketShader<N>::gather(const RayPacket<N>& r, vmask<N> hit, Surface& s,
     const int32_t id = sp.material[stdx::find_first_set(remaining)];
     const vimask<N> same = remaining && sp.material == id;
     remaining = remaining && !same;
-    const vmask<N> lanes = first ? vmask<N>(true) : toFloatMask<N>(same);
+    const vmask<N> lanes = toFloatMask<N>(same);
     const Material& m = world_.material(uint32_t(id));
     auto set = [&](vfloat<N>& field, float value) PAPRSEK_SIMD_INLINE_LAMBDA {
       if (first)

@@ -123,18 +123,27 @@ concept TwoAvxChunks = ChunkedFloats<V> && sizeof(V) == 64 && requires(V v) {
   stdx::__data(v).second.first._M_data;
 };
 
+/// The two registers of `v` folded into one float by `op`, a lane-wise
+/// minimum or maximum of __m256 and of __m128 alike.
 #if defined(__AVX__)
-PAPRSEK_SIMD_INLINE float hmin8(__m256 v) {
-  __m128 x = _mm_min_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-  x = _mm_min_ps(x, _mm_movehl_ps(x, x));
-  return _mm_cvtss_f32(_mm_min_ss(x, _mm_shuffle_ps(x, x, 1)));
+template <class V, class Op>
+PAPRSEK_SIMD_INLINE float foldChunks(const V& v, Op op) {
+  const auto& d = stdx::__data(v);
+  const __m256 m = op(d.first._M_data, d.second.first._M_data);
+  __m128 x = op(_mm256_castps256_ps128(m), _mm256_extractf128_ps(m, 1));
+  x = op(x, _mm_movehl_ps(x, x));
+  return _mm_cvtss_f32(op(x, _mm_shuffle_ps(x, x, 1)));
 }
 
-PAPRSEK_SIMD_INLINE float hmax8(__m256 v) {
-  __m128 x = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-  x = _mm_max_ps(x, _mm_movehl_ps(x, x));
-  return _mm_cvtss_f32(_mm_max_ss(x, _mm_shuffle_ps(x, x, 1)));
-}
+struct MinOp {
+  __m256 operator()(__m256 a, __m256 b) const { return _mm256_min_ps(a, b); }
+  __m128 operator()(__m128 a, __m128 b) const { return _mm_min_ps(a, b); }
+};
+
+struct MaxOp {
+  __m256 operator()(__m256 a, __m256 b) const { return _mm256_max_ps(a, b); }
+  __m128 operator()(__m128 a, __m128 b) const { return _mm_max_ps(a, b); }
+};
 #endif
 
 }  // namespace detail
@@ -145,10 +154,7 @@ PAPRSEK_SIMD_INLINE float hmax8(__m256 v) {
 template <class V>
 PAPRSEK_SIMD_INLINE float vhmin(const V& v) {
 #if defined(__AVX__)
-  if constexpr (detail::TwoAvxChunks<V>) {
-    const auto& d = stdx::__data(v);
-    return detail::hmin8(_mm256_min_ps(d.first._M_data, d.second.first._M_data));
-  }
+  if constexpr (detail::TwoAvxChunks<V>) return detail::foldChunks(v, detail::MinOp{});
 #endif
   return stdx::hmin(v);
 }
@@ -156,10 +162,7 @@ PAPRSEK_SIMD_INLINE float vhmin(const V& v) {
 template <class V>
 PAPRSEK_SIMD_INLINE float vhmax(const V& v) {
 #if defined(__AVX__)
-  if constexpr (detail::TwoAvxChunks<V>) {
-    const auto& d = stdx::__data(v);
-    return detail::hmax8(_mm256_max_ps(d.first._M_data, d.second.first._M_data));
-  }
+  if constexpr (detail::TwoAvxChunks<V>) return detail::foldChunks(v, detail::MaxOp{});
 #endif
   return stdx::hmax(v);
 }
