@@ -25,14 +25,14 @@ std::vector<std::string> clientArgs(uint16_t port, const std::string& script) {
 TEST(ClientEndToEnd, ThePictureMatchesTheServersReferenceRender) {
   VirtualDisplay display;
   TestServer server;
-  std::string dir = tempDir("picture");
-  writeFile(dir + "/s.txt", std::string(kQuiet) + "synced\nshot " + dir + "/client.png\nquit\n");
-  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ScratchDir dir("picture");
+  writeFile(dir / "s.txt", std::string(kQuiet) + "synced\nshot " + dir / "client.png" + "\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir / "s.txt"));
   ASSERT_EQ(client.finish(), 0) << client.log();
   ChildProcess render(PAPRSEK_RENDER_BIN, {PAPRSEK_SOURCE_DIR "/scenes/mirrors.json", "-o",
-                                           dir + "/reference.png", "--size", "320x240"});
+                                           dir / "reference.png", "--size", "320x240"});
   ASSERT_EQ(render.wait(Millis(60000)), 0) << render.stderrText();
-  double db = psnr(readImage(dir + "/client.png"), readImage(dir + "/reference.png"));
+  double db = psnr(readImage(dir / "client.png"), readImage(dir / "reference.png"));
   RecordProperty("psnr_db", std::to_string(db));
   EXPECT_GE(db, 33.0) << client.log();
   EXPECT_LT(db, 60.0);  // a JPEG, not the reference itself
@@ -44,17 +44,17 @@ double gridModePsnr(const std::string& sceneKey, const std::string& sceneFile,
                     const std::string& stem) {
   VirtualDisplay display;
   TestServer server;
-  std::string dir = tempDir(stem);
-  writeFile(dir + "/s.txt", std::string(kQuiet) + "key " + sceneKey + "\nkey Tab\nsynced\nshot " +
-                                dir + "/client.png\nquit\n");
-  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ScratchDir dir(stem);
+  writeFile(dir / "s.txt", std::string(kQuiet) + "key " + sceneKey + "\nkey Tab\nsynced\nshot " +
+                               dir / "client.png" + "\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir / "s.txt"));
   EXPECT_EQ(client.finish(), 0) << client.log();
   EXPECT_GE(findLine(client.lines(), "mode=grid"), 0) << client.log();
   EXPECT_EQ(findLine(client.lines(), "error "), -1) << client.log();
   ChildProcess render(PAPRSEK_RENDER_BIN, {PAPRSEK_SOURCE_DIR "/scenes/" + sceneFile, "-o",
-                                           dir + "/reference.png", "--size", "320x240"});
+                                           dir / "reference.png", "--size", "320x240"});
   EXPECT_EQ(render.wait(Millis(60000)), 0) << render.stderrText();
-  double db = psnr(readImage(dir + "/client.png"), readImage(dir + "/reference.png"));
+  double db = psnr(readImage(dir / "client.png"), readImage(dir / "reference.png"));
   std::cout << sceneFile << " in grid mode: PSNR " << db << " dB\n";
   return db;
 }
@@ -76,10 +76,11 @@ TEST(ClientEndToEnd, AResizedWindowGetsFramesOfItsNewSizeFillingIt) {
   // letterboxed), in JPEG and then in grid mode.
   VirtualDisplay display;
   TestServer server;
-  std::string dir = tempDir("resize");
-  writeFile(dir + "/s.txt", std::string(kQuiet) + "synced\nresize 400 200\nsynced\nshot " + dir +
-                                "/jpeg.png\nkey Tab\nsynced\nshot " + dir + "/grid.png\nquit\n");
-  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ScratchDir dir("resize");
+  writeFile(dir / "s.txt", std::string(kQuiet) + "synced\nresize 400 200\nsynced\nshot " +
+                               dir / "jpeg.png" + "\nkey Tab\nsynced\nshot " + dir / "grid.png" +
+                               "\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir / "s.txt"));
   ASSERT_EQ(client.finish(), 0) << client.log();
   const auto& lines = client.lines();
   const int asked = findLine(lines, "sent width=400 height=200");
@@ -90,11 +91,11 @@ TEST(ClientEndToEnd, AResizedWindowGetsFramesOfItsNewSizeFillingIt) {
       << client.log();
   EXPECT_EQ(findLine(lines, "error "), -1) << client.log();
   ChildProcess render(PAPRSEK_RENDER_BIN, {PAPRSEK_SOURCE_DIR "/scenes/mirrors.json", "-o",
-                                           dir + "/reference.png", "--size", "400x200"});
+                                           dir / "reference.png", "--size", "400x200"});
   ASSERT_EQ(render.wait(Millis(60000)), 0) << render.stderrText();
-  const Image8 reference = readImage(dir + "/reference.png");
+  const Image8 reference = readImage(dir / "reference.png");
   for (const char* mode : {"jpeg", "grid"}) {
-    const Image8 shot = readImage(dir + "/" + mode + ".png");
+    const Image8 shot = readImage(dir / "" + mode + ".png");
     EXPECT_EQ(shot.width, 400) << mode;
     EXPECT_EQ(shot.height, 200) << mode;
     const double db = psnr(shot, reference);  // the whole window: no bars, no stretched old frame
@@ -107,15 +108,16 @@ TEST(ClientEndToEnd, AResizedWindowGetsFramesOfItsNewSizeFillingIt) {
 TEST(ClientEndToEnd, SceneTextureRefinementAndModeKeysTakeEffect) {
   VirtualDisplay display;
   TestServer server;
-  std::string dir = tempDir("keys");
-  writeFile(dir + "/s.txt", std::string(kQuiet) + "key 3\nsynced\nshot " + dir +
-                                "/textured.png\n"
-                                "key T\nsynced\nshot " +
-                                dir +
-                                "/plain.png\n"
-                                "key 1\nsynced\nkey 2\nsynced\n"
-                                "key Tab\nsynced\nkey R\nsynced\nwait 1.5\nquit\n");
-  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  ScratchDir dir("keys");
+  writeFile(dir / "s.txt", std::string(kQuiet) + "key 3\nsynced\nshot " +
+                               dir /
+                                   "textured.png\n"
+                                   "key T\nsynced\nshot " +
+                               dir /
+                                   "plain.png\n"
+                                   "key 1\nsynced\nkey 2\nsynced\n"
+                                   "key Tab\nsynced\nkey R\nsynced\nwait 1.5\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir / "s.txt"));
   ASSERT_EQ(client.finish(), 0) << client.log();
   const auto& lines = client.lines();
   int textured = findLine(lines, "scene=2 ");
@@ -137,17 +139,17 @@ TEST(ClientEndToEnd, SceneTextureRefinementAndModeKeysTakeEffect) {
   EXPECT_GT(grid, tab) << client.log();  // Tab: the server streams the grid
   EXPECT_GT(refined, refine) << client.log();
   // Textures off changes the picture of the textured scene.
-  EXPECT_LT(psnr(readImage(dir + "/textured.png"), readImage(dir + "/plain.png")), 30.0);
+  EXPECT_LT(psnr(readImage(dir / "textured.png"), readImage(dir / "plain.png")), 30.0);
 }
 
 TEST(ClientEndToEnd, MCyclesTheServersGridSize) {
   ASSERT_NE(proto::findSetting("grid_width"), nullptr);
   VirtualDisplay display;
   TestServer server;
-  std::string dir = tempDir("grid");
+  ScratchDir dir("grid");
   // The session starts at 80x60: M goes to 160x120, then 20x15.
-  writeFile(dir + "/s.txt", std::string(kQuiet) + "synced\nkey M\nsynced\nkey M\nsynced\nquit\n");
-  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  writeFile(dir / "s.txt", std::string(kQuiet) + "synced\nkey M\nsynced\nkey M\nsynced\nquit\n");
+  ClientProcess client(clientArgs(server.port(), dir / "s.txt"));
   ASSERT_EQ(client.finish(), 0) << client.log();
   const auto& lines = client.lines();
   int first = findLine(lines, "sent grid_width=160 grid_height=120 subsample=true");
@@ -177,9 +179,9 @@ TEST(ClientEndToEnd, AKilledAndRestartedServerIsReconnectedTo) {
   VirtualDisplay display;
   auto server = std::make_unique<TestServer>();
   uint16_t port = server->port();
-  std::string dir = tempDir("reconnect");
-  writeFile(dir + "/s.txt", kQuiet);
-  ClientProcess client(clientArgs(port, dir + "/s.txt"));
+  ScratchDir dir("reconnect");
+  writeFile(dir / "s.txt", kQuiet);
+  ClientProcess client(clientArgs(port, dir / "s.txt"));
   ASSERT_NE(client.waitFor("frame number="), "") << client.log();
   server->process().signal(SIGKILL);
   server->process().wait(Millis(5000));
@@ -195,11 +197,11 @@ TEST(ClientEndToEnd, AKilledAndRestartedServerIsReconnectedTo) {
 TEST(ClientEndToEnd, CameraToDisplayLatencyIsMeasuredPerCamera) {
   VirtualDisplay display;
   TestServer server;
-  std::string dir = tempDir("latency");
+  ScratchDir dir("latency");
   std::string script = std::string(kQuiet) + "synced\n";
   for (int i = 0; i < 5; ++i) script += "look 3 0\nsynced\n";
-  writeFile(dir + "/s.txt", script + "quit\n");
-  ClientProcess client(clientArgs(server.port(), dir + "/s.txt"));
+  writeFile(dir / "s.txt", script + "quit\n");
+  ClientProcess client(clientArgs(server.port(), dir / "s.txt"));
   ASSERT_EQ(client.finish(), 0) << client.log();
   std::vector<double> latencies;
   for (const std::string& line : client.lines())

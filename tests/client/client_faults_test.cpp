@@ -16,9 +16,9 @@ namespace {
 TEST(ClientFaults, BadFramesAreRejectedWhileTheClientKeepsRunning) {
   VirtualDisplay display;
   FakeServer server;
-  std::string dir = tempDir("faults");
+  ScratchDir dir("faults");
   ClientProcess client({"--port", std::to_string(server.port()), "--size", "64x48", "--frames", "1",
-                        "--screenshot", dir + "/shot.png"});
+                        "--screenshot", dir / "shot.png"});
   auto first = server.accept(Millis(20000));
   ASSERT_TRUE(first && first->handshake(Millis(20000))) << client.log();
   // A valid message whose JPEG is garbage: rejected, connection kept.
@@ -36,7 +36,7 @@ TEST(ClientFaults, BadFramesAreRejectedWhileTheClientKeepsRunning) {
   ASSERT_TRUE(second && second->handshake(Millis(10000))) << client.log();
   second->send(proto::encode(flatFrame(1, 64, 48, 90)));
   ASSERT_EQ(client.finish(), 0) << client.log();
-  Image8 shot = readImage(dir + "/shot.png");
+  Image8 shot = readImage(dir / "shot.png");
   ASSERT_EQ(shot.width, 64);
   EXPECT_NEAR(shot.at(32, 24)[0], 90, 3);  // the good frame is shown
 }
@@ -62,38 +62,38 @@ TEST(ClientFaults, AVersionRefusalIsShownAndEndsTheClient) {
 
 TEST(ClientFaults, ReplaysARecordingWithNoServerAndReportsTheCost) {
   VirtualDisplay display;
-  std::string dir = tempDir("replay");
+  ScratchDir dir("replay");
   {
-    client::FrameRecorder recorder(dir + "/frames.rec");
+    client::FrameRecorder recorder(dir / "frames.rec");
     for (uint32_t n = 1; n <= 4; ++n) {
       proto::Frame f = flatFrame(n, 160, 120, uint8_t(40 * n));
       recorder.write({f.info, proto::StreamMode::Jpeg, f.jpeg, 0, 0, 0});
     }
   }
-  ChildProcess replay(PAPRSEK_CLIENT_BIN, {"--replay", dir + "/frames.rec", "--frames", "10",
-                                           "--screenshot", dir + "/last.png"});
+  ChildProcess replay(PAPRSEK_CLIENT_BIN, {"--replay", dir / "frames.rec", "--frames", "10",
+                                           "--screenshot", dir / "last.png"});
   std::string out = replay.readAll(Millis(30000));
   ASSERT_EQ(replay.wait(Millis(5000)), 0) << out << replay.stderrText();
   EXPECT_NE(out.find("replayed 10 frames of 160x120 (0 rejected)"), std::string::npos) << out;
   EXPECT_NE(out.find("total "), std::string::npos) << out;
   // Frame 10 is the second of the four recorded (grey 80).
-  EXPECT_NEAR(readImage(dir + "/last.png").at(80, 60)[1], 80, 3);
+  EXPECT_NEAR(readImage(dir / "last.png").at(80, 60)[1], 80, 3);
 }
 
 TEST(ClientFaults, ACutOffRecordingIsRefusedNamingTheFile) {
-  std::string dir = tempDir("cutoff");
+  ScratchDir dir("cutoff");
   {
-    client::FrameRecorder recorder(dir + "/cut.rec");
+    client::FrameRecorder recorder(dir / "cut.rec");
     proto::Frame f = flatFrame(1, 32, 32, 10);
     recorder.write({f.info, proto::StreamMode::Jpeg, f.jpeg, 0, 0, 0});
   }
-  std::filesystem::resize_file(dir + "/cut.rec", 60);
+  std::filesystem::resize_file(dir / "cut.rec", 60);
   try {
-    client::readRecording(dir + "/cut.rec");
+    client::readRecording(dir / "cut.rec");
     FAIL() << "a cut-off recording was read";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "--replay: " + dir + "/cut.rec: the file ends inside a message (message at byte 0)");
+              "--replay: " + dir / "cut.rec: the file ends inside a message (message at byte 0)");
   }
 }
 

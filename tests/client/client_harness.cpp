@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -96,12 +97,21 @@ std::string ClientProcess::log() const {
   return all + "stderr:\n" + process_.stderrText();
 }
 
-std::string tempDir(const std::string& stem) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("paprsek-client-" + std::to_string(getpid()) + "-" + stem);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
+ScratchDir::ScratchDir(const std::string& stem)
+    : path_((std::filesystem::temp_directory_path() /
+             ("paprsek-client-" + std::to_string(getpid()) + "-" + stem))
+                .string()) {
+  std::filesystem::remove_all(path_);
+  std::filesystem::create_directories(path_);
+}
+
+ScratchDir::~ScratchDir() {
+  if (::testing::Test::HasFailure()) {
+    std::fprintf(stderr, "the failed test's files are in %s\n", path_.c_str());
+    return;
+  }
+  std::error_code ignored;  // a destructor must not throw
+  std::filesystem::remove_all(path_, ignored);
 }
 
 void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }

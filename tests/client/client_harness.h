@@ -61,8 +61,22 @@ class ClientProcess {
   std::vector<std::string> lines_;
 };
 
-/// A fresh folder under the system's temporary directory.
-std::string tempDir(const std::string& stem);
+/// A fresh folder under the system's temporary directory, removed with
+/// what it holds when the test that made it has passed; a failed test's
+/// files stay there to be looked at.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& stem);
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::string& path() const { return path_; }
+  /// The path of `name` inside it.
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
 /// Writes `text` to `path`.
 void writeFile(const std::string& path, const std::string& text);
 /// Peak signal-to-noise ratio in dB over RGB; 0 for different sizes.

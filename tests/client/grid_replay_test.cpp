@@ -52,9 +52,9 @@ void recordVector(const std::string& name, const std::string& path, int frames) 
 }
 
 TEST(GridReplay, ARecordingKeepsTheFramesAndTheTextures) {
-  std::string dir = tempDir("grid-recording");
-  recordVector("textured", dir + "/textured.rec", 2);
-  client::Recording r = client::readRecording(dir + "/textured.rec");
+  ScratchDir dir("grid-recording");
+  recordVector("textured", dir / "textured.rec", 2);
+  client::Recording r = client::readRecording(dir / "textured.rec");
   ASSERT_EQ(r.frames.size(), 2u);
   EXPECT_EQ(r.frames[0].mode, proto::StreamMode::Grid);
   EXPECT_EQ(r.frames[0].payload, fileBytes(kVectors / "textured/grid.bin"));
@@ -70,9 +70,9 @@ TEST(GridReplay, ARecordingKeepsTheFramesAndTheTextures) {
 
 TEST(GridReplay, AReplayedGridShowsItsExpectedImage) {
   VirtualDisplay display;
-  std::string dir = tempDir("grid-replay");
+  ScratchDir dir("grid-replay");
   for (const char* name : {"mirrors", "textured"}) {
-    const std::string rec = dir + "/" + name + ".rec", shot = dir + "/" + name + ".png";
+    const std::string rec = dir / "" + name + ".rec", shot = dir / "" + name + ".png";
     recordVector(name, rec, 3);
     ChildProcess replay(PAPRSEK_CLIENT_BIN,
                         {"--replay", rec, "--frames", "5", "--screenshot", shot});
@@ -87,16 +87,16 @@ TEST(GridReplay, AReplayedGridShowsItsExpectedImage) {
 }
 
 TEST(GridReplay, AnAssetCutShortIsRefusedNamingTheFile) {
-  std::string dir = tempDir("grid-cut");
+  ScratchDir dir("grid-cut");
   {
     std::vector<uint8_t> asset = proto::encode(proto::SceneAsset{0, 0, 1, 10, 2});
     std::vector<uint8_t> chunk = proto::encodeSceneAssetChunk(0, 0, 0, std::vector<uint8_t>(5));
-    std::ofstream(dir + "/cut.rec", std::ios::binary)
+    std::ofstream(dir / "cut.rec", std::ios::binary)
         .write(reinterpret_cast<const char*>(asset.data()), std::streamsize(asset.size()))
         .write(reinterpret_cast<const char*>(chunk.data()), std::streamsize(chunk.size()));
   }
   try {
-    client::readRecording(dir + "/cut.rec");
+    client::readRecording(dir / "cut.rec");
     FAIL() << "a recording that ends inside an asset was read";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("the file ends inside a scene asset"), std::string::npos)
