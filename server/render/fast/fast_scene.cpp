@@ -23,11 +23,17 @@ void addObject(const World& world, size_t object, bool precompute, Part& part) {
   const Vec3 o = world.offset(object);
   auto make = [&](Kind kind, const Shape* shape, uint32_t material, Vec3 a, Vec3 b, Vec3 c,
                   uint32_t element = 0) {
-    return Primitive{kind,     uint32_t(object),
-                     element,  shape,
-                     o,        a,
-                     b,        c,
-                     material, world.material(material).texture != nullptr};
+    return Primitive{kind,
+                     uint32_t(object),
+                     element,
+                     shape,
+                     o,
+                     a,
+                     b,
+                     c,
+                     material,
+                     world.material(material).texture != nullptr,
+                     world.material(material).transparency > 0};
   };
   if (auto* s = dynamic_cast<const Sphere*>(rest)) {
     const float r = s->radius();

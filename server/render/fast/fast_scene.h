@@ -58,6 +58,9 @@ struct ShadowHints {
   /// other side of it from the light, and a sphere one whose direction seen
   /// from the light lies in the sphere's cone from there; the others skip it.
   const Vec3* light = nullptr;
+  /// Planes no ray can cross: bit k for the k-th unbounded primitive of
+  /// the two parts in turn (clearPlanes() finds them); skipped.
+  uint64_t clearPlanes = 0;
 };
 
 class FastScene {
@@ -99,6 +102,15 @@ class FastScene {
   template <int N>
   vmask<N> occluded(const RayPacket<N>& packet, vmask<N> active, TraceCounters& c,
                     ShadowHints hints = ShadowHints{}) const;
+
+  /// The opaque planes that no shadow ray towards `light` crosses when the
+  /// rays start at shading points of rays cast from `eye` (camera rays and
+  /// their bounces): those with the eye and the light strictly on one side.
+  /// A ray from the eye that reaches such a plane stops there, so every
+  /// shading point lies on the light's side of it (thesis 3.1.5, shadow
+  /// volumes: the plane's holds no point that can be seen). As
+  /// ShadowHints::clearPlanes; planes past the 64th are never in it.
+  uint64_t clearPlanes(Vec3 eye, Vec3 light) const;
 
   /// The surface at a hit: normal, uv, material and object id. `tMin` is
   /// the one the hit was found with.

@@ -27,8 +27,9 @@ struct Primitive {
   // Sphere: a = centre, b.x = radius (precomputed: b.y = 1 / |radius|, b.z = radius^2);
   // triangle: vertices; plane: a = point, b = normal (c.x = a.b precomputed).
   Vec3 a, b, c;
-  uint32_t material = 0;  // sphere, plane and triangle primitives: their material
-  bool textured = false;  // that material has a texture (shading then needs uv)
+  uint32_t material = 0;    // sphere, plane and triangle primitives: their material
+  bool textured = false;    // that material has a texture (shading then needs uv)
+  bool seeThrough = false;  // that material refracts: rays go on beyond it
 };
 
 /// What the packet kernels of spheres and triangles read, kept beside

@@ -155,14 +155,16 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
     if (done(active)) return blocked;
     if (stdx::none_of(blocked)) *blocker = kNoPrimitive;  // a lit region: stop paying for it
   }
+  int unboundedIndex = 0;  // over both parts, as ShadowHints::clearPlanes counts
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
-    for (uint32_t i = 0; i < part.unbounded.size(); ++i) {
+    for (uint32_t i = 0; i < part.unbounded.size(); ++i, ++unboundedIndex) {
       const fast::Primitive& p = part.unbounded[i];
+      if (unboundedIndex < 64 && (hints.clearPlanes >> unboundedIndex & 1)) continue;
       vmask<N> lanes = active;
       if (hints.light && p.kind == fast::Kind::Plane) {
         lanes = lanes && acrossPlane(r, p, *hints.light);
-        if (stdx::none_of(lanes)) continue;  // the usual case: a room's walls
+        if (stdx::none_of(lanes)) continue;  // every point on the light's side
       }
       test(p, fast::primitiveId(pi, true, i), lanes);
       if (done(active)) return blocked;

@@ -51,6 +51,18 @@ RayPacket<N> packetFrom(const vfloat<N>& ox, const vfloat<N>& oy, const vfloat<N
 }  // namespace
 
 template <int N>
+PacketShader<N>::PacketShader(const FastScene& scene, const World& world,
+                              const RenderSettings& settings, TraceCounters& counters, Vec3 eye)
+    : scene_(scene),
+      world_(world),
+      settings_(settings),
+      counters_(counters),
+      lastBlocker_(world.lights().size(), kNoPrimitive) {
+  for (const LightAt& light : world.lights())
+    clearPlanes_.push_back(settings.shadowVolumes ? scene.clearPlanes(eye, light.position) : 0);
+}
+
+template <int N>
 ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active, int depth,
                                       RayKind kind) const {
   countRays<N>(kind, active, counters_);
@@ -169,7 +181,8 @@ typename PacketShader<N>::LocalLight PacketShader<N>::shadeLocal(const RayPacket
       shadow.tMax = distance - kRayEpsilon;
       ShadowHints hints;
       if (settings_.shadowCache) hints.blocker = &lastBlocker_[li];
-      if (settings_.shadowVolumes) hints.light = &light.position;
+      if (settings_.shadowVolumes)
+        hints.light = &light.position, hints.clearPlanes = clearPlanes_[li];
       lit = lit && !scene_.occluded(shadow, lit, counters_, hints);
       if (stdx::none_of(lit)) continue;
     }

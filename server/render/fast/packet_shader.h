@@ -27,13 +27,9 @@ struct ColorPacket {
 template <int N>
 class PacketShader {
  public:
+  /// Traces camera rays from `eye` and their bounces.
   PacketShader(const FastScene& scene, const World& world, const RenderSettings& settings,
-               TraceCounters& counters)
-      : scene_(scene),
-        world_(world),
-        settings_(settings),
-        counters_(counters),
-        lastBlocker_(world.lights().size(), kNoPrimitive) {}
+               TraceCounters& counters, Vec3 eye);
 
   /// Colours seen along the active lanes' rays after `depth` bounces.
   ColorPacket<N> trace(const RayPacket<N>& rays, vmask<N> active, int depth, RayKind kind) const;
@@ -90,6 +86,8 @@ class PacketShader {
   /// The shadow cache: per light, the primitive that last blocked one of
   /// its shadow rays in this tile.
   mutable boost::container::small_vector<int32_t, 8> lastBlocker_;
+  /// Per light, the planes its shadow rays skip (FastScene::clearPlanes).
+  boost::container::small_vector<uint64_t, 8> clearPlanes_;
   const PacketRecord<N>* record_ = nullptr;
   PacketPin<N>* pin_ = nullptr;
   const PrimaryFrame* primary_ = nullptr;
