@@ -88,8 +88,9 @@ class FastScene {
   template <int N>
   bool intersectAlone(RayPacket<N>& packet, vmask<N> active, int32_t prim, TraceCounters& c) const;
   /// Prepares `frame` for primary rays of `camera` on a settings.width x
-  /// settings.height image: the eye-relative terms (settings.eyeAtOrigin)
-  /// and the screen-space tile lists (settings.screenBounds). With `pool`,
+  /// settings.height image: the eye-relative terms (settings.eyeAtOrigin),
+  /// the screen-space tile lists (settings.screenBounds) and, per light,
+  /// the planes its shadow rays skip (clearPlanes). With `pool`,
   /// the terms of many spheres are worked out on its threads.
   void preparePrimary(const Camera& camera, const RenderSettings& settings, PrimaryFrame& frame,
                       ThreadPool* pool = nullptr) const;

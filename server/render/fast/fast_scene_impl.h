@@ -86,6 +86,7 @@ struct FastScene::Impl {
   const Scene* scene = nullptr;
   FastOptions options;
   std::shared_ptr<const fast::Part> parts[2];  // static, moving
+  std::vector<Vec3> lights;                    // where the world's lights are at this frame
   double buildMs = 0;
 
   const fast::Primitive& primitive(int32_t id) const {

@@ -77,6 +77,8 @@ void FastScene::preparePrimary(const Camera& camera, const RenderSettings& s, Pr
   f.eye = camera.eye();
   f.eyeRelative = s.eyeAtOrigin;
   f.screenBounds = s.screenBounds;
+  f.clearPlanes.clear();
+  for (Vec3 light : impl_->lights) f.clearPlanes.push_back(clearPlanes(f.eye, light));
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
     f.spheres[pi].clear(), f.planeSides[pi].clear();

@@ -46,7 +46,7 @@ void FastTracer::renderSingleRays(const TileRect& tile, Image8& image,
 template <int N>
 void FastTracer::renderPackets(const TileRect& tile, Image8& image, TraceCounters& counters) const {
   const RenderSettings& s = request_.settings;
-  PacketShader<N> shader(scene_, world_, s, counters, request_.camera.eye());
+  PacketShader<N> shader(scene_, world_, s, counters);
   shader.primary(primary_);
   const int64_t listed =
       primary_ && primary_->screenBounds ? int64_t(primary_->tiles.tileAt(tile.x0, tile.y0)) : -1;

@@ -51,18 +51,6 @@ RayPacket<N> packetFrom(const vfloat<N>& ox, const vfloat<N>& oy, const vfloat<N
 }  // namespace
 
 template <int N>
-PacketShader<N>::PacketShader(const FastScene& scene, const World& world,
-                              const RenderSettings& settings, TraceCounters& counters, Vec3 eye)
-    : scene_(scene),
-      world_(world),
-      settings_(settings),
-      counters_(counters),
-      lastBlocker_(world.lights().size(), kNoPrimitive) {
-  for (const LightAt& light : world.lights())
-    clearPlanes_.push_back(settings.shadowVolumes ? scene.clearPlanes(eye, light.position) : 0);
-}
-
-template <int N>
 ColorPacket<N> PacketShader<N>::trace(const RayPacket<N>& rays, vmask<N> active, int depth,
                                       RayKind kind) const {
   countRays<N>(kind, active, counters_);
@@ -181,8 +169,11 @@ typename PacketShader<N>::LocalLight PacketShader<N>::shadeLocal(const RayPacket
       shadow.tMax = distance - kRayEpsilon;
       ShadowHints hints;
       if (settings_.shadowCache) hints.blocker = &lastBlocker_[li];
-      if (settings_.shadowVolumes)
-        hints.light = &light.position, hints.clearPlanes = clearPlanes_[li];
+      if (settings_.shadowVolumes) {
+        hints.light = &light.position;
+        if (primary_ && li < primary_->clearPlanes.size())
+          hints.clearPlanes = primary_->clearPlanes[li];
+      }
       lit = lit && !scene_.occluded(shadow, lit, counters_, hints);
       if (stdx::none_of(lit)) continue;
     }

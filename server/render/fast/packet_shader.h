@@ -27,9 +27,13 @@ struct ColorPacket {
 template <int N>
 class PacketShader {
  public:
-  /// Traces camera rays from `eye` and their bounces.
   PacketShader(const FastScene& scene, const World& world, const RenderSettings& settings,
-               TraceCounters& counters, Vec3 eye);
+               TraceCounters& counters)
+      : scene_(scene),
+        world_(world),
+        settings_(settings),
+        counters_(counters),
+        lastBlocker_(world.lights().size(), kNoPrimitive) {}
 
   /// Colours seen along the active lanes' rays after `depth` bounces.
   ColorPacket<N> trace(const RayPacket<N>& rays, vmask<N> active, int depth, RayKind kind) const;
@@ -39,7 +43,8 @@ class PacketShader {
   void record(const PacketRecord<N>* record) { record_ = record; }
   /// Pins the lanes to one path (the exact fill); null traces normally.
   void pin(PacketPin<N>* pin) { pin_ = pin; }
-  /// This frame's primary-ray terms (null: primary rays as any other).
+  /// This frame's terms from the eye (null: primary rays as any other, and
+  /// shadow rays skip no plane).
   void primary(const PrimaryFrame* frame) { primary_ = frame; }
   /// Where the next primary packets pass (their render tile).
   void footprint(const PacketFootprint& f) { footprint_ = f; }
@@ -86,8 +91,6 @@ class PacketShader {
   /// The shadow cache: per light, the primitive that last blocked one of
   /// its shadow rays in this tile.
   mutable boost::container::small_vector<int32_t, 8> lastBlocker_;
-  /// Per light, the planes its shadow rays skip (FastScene::clearPlanes).
-  boost::container::small_vector<uint64_t, 8> clearPlanes_;
   const PacketRecord<N>* record_ = nullptr;
   PacketPin<N>* pin_ = nullptr;
   const PrimaryFrame* primary_ = nullptr;

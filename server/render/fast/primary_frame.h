@@ -35,6 +35,8 @@ struct PrimaryFrame {
   // without, the kernels work them out per test.
   std::vector<fast::EyeSphere> spheres[2];
   std::vector<float> planeSides[2];
+  // Per light of the world, the planes its shadow rays skip (clearPlanes).
+  std::vector<uint64_t> clearPlanes;
   // Per part: its bounded primitives are in the tile lists (else its BVH
   // is walked), and the boxes of those tested through their shape.
   bool listed[2] = {false, false};

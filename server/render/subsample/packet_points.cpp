@@ -8,9 +8,7 @@
 namespace paprsek {
 PointTracer::PointTracer(const FastScene& scene, const World& world, const FrameRequest& request,
                          TraceCounters& counters, const PrimaryFrame* primary)
-    : request_(request),
-      primary_(primary),
-      shader_(scene, world, request.settings, counters, request.camera.eye()) {
+    : request_(request), primary_(primary), shader_(scene, world, request.settings, counters) {
   shader_.primary(primary);
 }
 
