@@ -49,7 +49,10 @@ def _targets(recs, sizes, table):
             r = _find(recs, case, size, "80x60 interpolate")
             ids = _find(recs, case, size, "80x60 interpolate ids-only")
             traced = _find(recs, case, size, "80x60 interpolate edges traced")
+            streamed = _find(recs, case, size, "80x60 interpolate grid only")
             shown = r and (f'{r["speedup"]:.2f}x at {_psnr(r)} dB'
+                           + (f' (grid only, as grid mode streams it: {streamed["speedup"]:.2f}x)'
+                              if streamed else "")
                            + (f' (ids only: {ids["speedup"]:.2f}x at {_psnr(ids)} dB)' if ids else "")
                            + (f' (edges traced: {traced["speedup"]:.2f}x at {_psnr(traced)} dB)'
                               if traced else ""))
@@ -134,7 +137,10 @@ def subsample_section(recs, plots, table, notes_text):
            "PSNR, SSIM, the pixels within 1/255 and the objects seen at full quality that the grid "
            "missed. `ids-only` turns the contrast split off and traces every edge cell (the thesis's "
            "cell test); `edges traced` keeps the split but traces every cell mixed at the depth "
-           "limit (`edgeContrast` 0) rather than interpolating those whose corner colours agree.\n\n",
+           "limit (`edgeContrast` 0) rather than interpolating those whose corner colours agree. "
+           "`grid only` is the frame as grid mode streams it: the server fills only the traced "
+           "cells' pixels and the viewer draws the rest (its quality is that of the grid's "
+           "reconstruction, the picture the viewer shows).\n\n",
            _targets(recs, sizes, table),
            _thesis_grid_table(recs, table),
            _thesis_pixel_table(recs, table),

@@ -9,9 +9,11 @@
 #include <iostream>
 
 #include "frame_runner.h"
+#include "grid/reconstruct.h"
 #include "render/core/renderer.h"
 #include "render/subsample/missed_objects.h"
 #include "render/subsample/quality.h"
+#include "render/subsample/texture_table.h"
 #include "scene_gen.h"
 #include "sections/sections.h"
 
@@ -56,6 +58,11 @@ std::vector<Variant> subsampleVariants() {
     v.push_back({g + " interpolate ids-only", gridTweak(w, h, UniformFill::Interpolate, kIdsOnly)});
     v.push_back({g + " exact", gridTweak(w, h, UniformFill::Exact, defaults)});
   }
+  // As grid mode streams it: the viewer fills the cells (thesis 3.2.2).
+  v.push_back({"80x60 interpolate grid only", [defaults](RenderSettings& s) {
+                 gridTweak(80, 60, UniformFill::Interpolate, defaults)(s);
+                 s.subsample.gridOnly = true;
+               }});
   // Every edge cell traced, as the thesis did, beside the default's blending.
   v.push_back({"80x60 interpolate edges traced",
                gridTweak(80, 60, UniformFill::Interpolate, {defaults.split, 0})});
@@ -87,6 +94,11 @@ Quality measureQuality(Context& ctx, const FrameCase& c, const Variant& v, const
   Renderer renderer(c.scene);
   FrameBuffers out;
   renderer.render(request, out, ctx.pool(c.threads));
+  if (request.settings.subsample.gridOnly) {
+    // The picture the viewer makes of the grid.
+    const TextureTable textures(*c.scene);
+    grid::reconstruct(out.grid, &textures, out.image.pixels);
+  }
   Quality q{psnr(out.image, full), ssim(out.image, full), fractionWithin(out.image, full, 1), 0};
   if (request.settings.subsample.enabled && request.settings.scale == 1) {
     const Subsampler& s = renderer.subsampler();

@@ -56,8 +56,9 @@ RenderSettings toRenderSettings(const proto::SessionSettings& s, const Scene& sc
   r.eyeAtOrigin = s.eyeAtOrigin;
   r.screenBounds = s.screenBounds;
   r.subsample = toSubsample(s);
-  // Grid mode streams the adaptive grid: its drafts are always subsampled.
-  if (s.streamMode == proto::StreamMode::Grid) r.subsample.enabled = true;
+  // Grid mode streams the adaptive grid: its drafts are always subsampled,
+  // and the client fills their cells.
+  if (s.streamMode == proto::StreamMode::Grid) r.subsample.enabled = r.subsample.gridOnly = true;
   return r;
 }
 

@@ -75,6 +75,13 @@ TEST(WireConvert, Subsampling) {
   EXPECT_FLOAT_EQ(s.contrast, 0.5f);
   EXPECT_EQ(converted({"fill=interpolate", "edge=trace"}).subsample.fill, UniformFill::Interpolate);
   EXPECT_EQ(converted({"edge=trace"}).subsample.edge, EdgeFill::Trace);
+  EXPECT_FALSE(s.gridOnly);  // a JPEG needs every pixel
+}
+
+TEST(WireConvert, GridModeAlwaysSubsamplesAndLeavesTheCellsToTheViewer) {
+  const SubsampleSettings s = converted({"stream_mode=grid", "subsample=false"}).subsample;
+  EXPECT_TRUE(s.enabled);
+  EXPECT_TRUE(s.gridOnly);
 }
 
 TEST(WireConvert, EveryProtocolRangeIsOneTheRendererAccepts) {

@@ -43,6 +43,10 @@ struct SubsampleSettings {
   // at 1280x720, 80x60, 0.2 takes the frame's instructions from 139M to
   // 62M for a picture still 43.8 dB from full quality (docs/GRID.md, "Leaves").
   float edgeContrast = 0.2f;
+  // The grid is all that is wanted (grid streaming: the viewer draws the
+  // cells): the frame's image gets the traced cells' pixels alone, the
+  // others are left as they were.
+  bool gridOnly = false;
 
   std::optional<std::string> validate() const;
   bool operator==(const SubsampleSettings&) const = default;

@@ -320,6 +320,8 @@ struct Subsampler::Frame {
         if (cells[i].fill == grid::CellFill::Traced)
           fillTraced(i, image, self.chunkCounters_[t], self.chunkStrays_[t],
                      tracer ? &*tracer : nullptr);
+        else if (settings().subsample.gridOnly)
+          continue;
         else if (cells[i].fill == grid::CellFill::Interpolate)
           interpolateCell(*self.grid_, cells[i], self.boxes_[i], image.pixels.data());
         else if (cells[i].fill == grid::CellFill::Textured)

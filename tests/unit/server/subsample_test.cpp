@@ -317,6 +317,41 @@ TEST(Subsample, GridReconstructsToTheRenderedImage) {
   }
 }
 
+// Grid streaming: the viewer draws the cells, so the server fills only the
+// traced ones' pixels and the grid it sends is the same.
+TEST(Subsample, GridOnlyFramesMakeTheSameGridAndFillOnlyTheTracedCells) {
+  const std::string dir = std::string(PAPRSEK_SOURCE_DIR) + "/scenes/";
+  static auto pool = makeThreadPool(2);
+  for (const char* name : {"textured.json", "mirrors.json"}) {
+    auto scene = std::make_shared<const Scene>(loadScene(dir + name));
+    FrameRequest r = request(true);
+    const CameraSpec& c = scene->camera;
+    r.camera = *Camera::lookAt(c.eye, c.target, c.up, c.fovY);
+    r.settings.subsample.contrast = 0.1f;
+    r.settings.subsample.edgeContrast = SubsampleSettings{}.edgeContrast;
+    Rendered filled = render(scene, r);
+    r.settings.subsample.gridOnly = true;
+    constexpr uint8_t kUntouched = 7;
+    FrameBuffers gridOnly;
+    gridOnly.image.resize(kW, kH);
+    std::fill(gridOnly.image.pixels.begin(), gridOnly.image.pixels.end(), kUntouched);
+    Renderer(scene).render(r, gridOnly, *pool);
+    EXPECT_EQ(gridOnly.grid, filled.out.grid) << name;
+    size_t written = 0;
+    for (size_t i = 0; i < gridOnly.image.pixels.size(); i += 3) {
+      const bool untouched = std::all_of(&gridOnly.image.pixels[i], &gridOnly.image.pixels[i] + 3,
+                                         [](uint8_t b) { return b == kUntouched; });
+      if (untouched) continue;
+      ++written;
+      EXPECT_TRUE(std::equal(&gridOnly.image.pixels[i], &gridOnly.image.pixels[i] + 3,
+                             &filled.out.image.pixels[i]))
+          << name << ": pixel " << i / 3;
+    }
+    EXPECT_EQ(written, filled.out.grid.tracedPixels.size() / 3) << name;
+    EXPECT_LT(written, gridOnly.image.pixels.size() / 3 / 2) << name;
+  }
+}
+
 TEST(Subsample, GridSurvivesItsWireFormAndComesOutSmall) {
   const std::string dir = std::string(PAPRSEK_SOURCE_DIR) + "/scenes/";
   auto scene = std::make_shared<const Scene>(loadScene(dir + "textured.json"));
