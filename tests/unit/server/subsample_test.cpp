@@ -297,15 +297,21 @@ TEST(Subsample, ContrastSplitsHighlightsInsideOneObject) {
   EXPECT_GT(cellCount(scene, contrast), cellCount(scene, idsOnly));
 }
 
+/// A shipped scene from its own camera, subsampled with the default contrasts.
+std::pair<std::shared_ptr<const Scene>, FrameRequest> shippedScene(const char* name) {
+  auto scene =
+      std::make_shared<const Scene>(loadScene(std::string(PAPRSEK_SOURCE_DIR) + "/scenes/" + name));
+  FrameRequest r = request(true);
+  const CameraSpec& c = scene->camera;
+  r.camera = *Camera::lookAt(c.eye, c.target, c.up, c.fovY);
+  r.settings.subsample.contrast = SubsampleSettings{}.contrast;
+  r.settings.subsample.edgeContrast = SubsampleSettings{}.edgeContrast;
+  return {scene, r};
+}
+
 TEST(Subsample, GridReconstructsToTheRenderedImage) {
-  const std::string dir = std::string(PAPRSEK_SOURCE_DIR) + "/scenes/";
   for (const char* name : {"textured.json", "mirrors.json"}) {
-    auto scene = std::make_shared<const Scene>(loadScene(dir + name));
-    FrameRequest r = request(true);
-    const CameraSpec& c = scene->camera;
-    r.camera = *Camera::lookAt(c.eye, c.target, c.up, c.fovY);
-    r.settings.subsample.contrast = 0.1f;
-    r.settings.subsample.edgeContrast = SubsampleSettings{}.edgeContrast;
+    auto [scene, r] = shippedScene(name);
     Rendered g = render(scene, r);
     TextureTable textures(*scene);
     std::vector<uint8_t> rebuilt;
@@ -320,15 +326,9 @@ TEST(Subsample, GridReconstructsToTheRenderedImage) {
 // Grid streaming: the viewer draws the cells, so the server fills only the
 // traced ones' pixels and the grid it sends is the same.
 TEST(Subsample, GridOnlyFramesMakeTheSameGridAndFillOnlyTheTracedCells) {
-  const std::string dir = std::string(PAPRSEK_SOURCE_DIR) + "/scenes/";
   static auto pool = makeThreadPool(2);
   for (const char* name : {"textured.json", "mirrors.json"}) {
-    auto scene = std::make_shared<const Scene>(loadScene(dir + name));
-    FrameRequest r = request(true);
-    const CameraSpec& c = scene->camera;
-    r.camera = *Camera::lookAt(c.eye, c.target, c.up, c.fovY);
-    r.settings.subsample.contrast = 0.1f;
-    r.settings.subsample.edgeContrast = SubsampleSettings{}.edgeContrast;
+    auto [scene, r] = shippedScene(name);
     Rendered filled = render(scene, r);
     r.settings.subsample.gridOnly = true;
     constexpr uint8_t kUntouched = 7;
