@@ -108,8 +108,8 @@ class FastScene {
   /// rays start at shading points of rays cast from `eye` (camera rays and
   /// their bounces): those with the eye and the light strictly on one side.
   /// A ray from the eye that reaches such a plane stops there, so every
-  /// shading point lies on the light's side of it (thesis 3.1.5, shadow
-  /// volumes: the plane's holds no point that can be seen). As
+  /// shading point lies on the light's side of it (thesis 3.1.5: the
+  /// plane's shadow volume holds no visible point). As
   /// ShadowHints::clearPlanes; planes past the 64th are never in it.
   uint64_t clearPlanes(Vec3 eye, Vec3 light) const;
 
