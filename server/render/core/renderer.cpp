@@ -82,7 +82,8 @@ FrameStats Renderer::render(const FrameRequest& request, FrameBuffers& out, Thre
     renderTiles(traced, target, pool, cancel, tilesDone, stats);
   }
   out.grid.scale = s.scale;
-  if (s.scale > 1) upscale(out.traced, s.scale, s.width, s.height, out.image);
+  const bool gridOnly = s.subsample.enabled && s.subsample.gridOnly;
+  if (s.scale > 1 && !gridOnly) upscale(out.traced, s.scale, s.width, s.height, out.image);
   stats.cancelled = cancel && cancel->cancelled();
   stats.traceMs = millisecondsSince(traceStart);
   stats.totalMs = millisecondsSince(start);

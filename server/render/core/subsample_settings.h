@@ -44,8 +44,9 @@ struct SubsampleSettings {
   // 62M for a picture still 43.8 dB from full quality (docs/GRID.md, "Leaves").
   float edgeContrast = 0.2f;
   // The grid is all that is wanted (grid streaming: the viewer draws the
-  // cells): the frame's image gets the traced cells' pixels alone, the
-  // others are left as they were.
+  // cells): the traced image gets the traced cells' pixels alone, the
+  // others are left as they were, and with a pixel size (scale) it is not
+  // blown up into the frame's image.
   bool gridOnly = false;
 
   std::optional<std::string> validate() const;

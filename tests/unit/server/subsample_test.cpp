@@ -404,5 +404,17 @@ TEST(Subsample, ScaleTracesFewerPixelsAndBlowsThemUp) {
   EXPECT_EQ(0, std::memcmp(g.out.image.at(0, 0), g.out.image.at(3, 3), 3));
 }
 
+TEST(Subsample, GridOnlyFramesOfAPixelSizeAreNotBlownUp) {
+  auto scene = floorScene({{"sun", {0, 50, 0}, {1, 1, 1}, 1, {}}});
+  FrameRequest r = request(true);
+  r.settings.scale = 2;
+  Rendered filled = render(scene, r);
+  r.settings.subsample.gridOnly = true;
+  Rendered gridOnly = render(scene, r);
+  EXPECT_EQ(gridOnly.out.grid, filled.out.grid);
+  EXPECT_EQ(filled.out.image.width, kW);
+  EXPECT_TRUE(gridOnly.out.image.pixels.empty());  // the frame's image is the viewer's to make
+}
+
 }  // namespace
 }  // namespace paprsek
