@@ -2,15 +2,13 @@
 
 #include <cfloat>
 #include <cmath>
-#include <functional>
-#include <nlohmann/json.hpp>
-#include <unordered_set>
 
+#include "render/scene/json_parse.h"
 #include "render/scene/scene_loader.h"
 
 namespace paprsek {
 
-using Json = nlohmann::ordered_json;
+using json_detail::Json;
 
 struct JsonDocument::Impl {
   Json root;
@@ -24,30 +22,10 @@ struct JsonAccess {
 
 namespace {
 
-constexpr size_t kTextBudget = 60;  // characters of a value shown in a message
-constexpr int kTextDepth = 3;       // nesting levels shown in a message
-constexpr int kMaxNesting = 512;    // JSON nesting accepted at all
+using json_detail::escapePointerToken;
+using json_detail::kTextBudget;
 
-// nlohmann: "[json.exception.parse_error.101] parse error at line 1, column 5: <reason>".
-std::string syntaxMessage(const std::string& what) {
-  size_t at = what.find(" at line ");
-  if (at != std::string::npos) return what.substr(at + 4);
-  size_t colon = what.find("parse error");
-  return "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon));
-}
-
-std::string escapePointerToken(std::string_view key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
+constexpr int kTextDepth = 3;  // nesting levels shown in a message
 
 std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
@@ -96,96 +74,12 @@ std::string formatNumber(double x) {
   return Json(x).dump();
 }
 
-// Follows the parser through the document, so that errors found while
-// parsing (a number that overflows, a repeated key) can name their pointer.
-class PathTracker {
- public:
-  explicit PathTracker(const std::string& source) : source_(source) {}
-
-  bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
-    using E = Json::parse_event_t;
-    if ((event == E::object_start || event == E::array_start) && depth >= kMaxNesting) {
-      std::string at = pointer();
-      at = at.substr(0, at.rfind('/', kTextBudget)) + "/...";  // at most kTextBudget + 4
-      throw SceneError(source_ + ": " + at + ": nested deeper than " + std::to_string(kMaxNesting) +
-                       " levels");
-    }
-    switch (event) {
-      case E::object_start:
-        frames_.emplace_back(false);
-        break;
-      case E::array_start:
-        frames_.emplace_back(true);
-        break;
-      case E::key:
-        key(parsed.get<std::string>());
-        break;
-      case E::object_end:
-      case E::array_end:
-        frames_.pop_back();
-        elementDone();
-        break;
-      case E::value:
-        elementDone();
-        break;
-    }
-    return true;
-  }
-
-  std::string pointer() const {
-    std::string out;
-    for (const Frame& f : frames_)
-      out += f.array ? "/" + std::to_string(f.index) : "/" + escapePointerToken(f.key);
-    return out;
-  }
-  std::string where() const { return frames_.empty() ? source_ : source_ + ": " + pointer(); }
-
- private:
-  struct Frame {
-    explicit Frame(bool isArray) : array(isArray) {}
-    bool array;
-    size_t index = 0;
-    std::string key;
-    std::unordered_set<std::string> keys;
-  };
-
-  void key(std::string k) {
-    Frame& f = frames_.back();
-    f.key = std::move(k);
-    if (!f.keys.insert(f.key).second) throw SceneError(where() + ": duplicate field");
-  }
-  void elementDone() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-  }
-
-  const std::string& source_;
-  std::vector<Frame> frames_;
-};
-
-// nlohmann: "... number overflow parsing '1e999'".
-std::optional<std::string> overflowedNumber(const Json::exception& e) {
-  std::string what = e.what();
-  size_t at = what.find("number overflow parsing '");
-  if (e.id != 406 || at == std::string::npos || what.back() != '\'') return std::nullopt;
-  at += 25;
-  return what.substr(at, what.size() - 1 - at);
-}
-
 }  // namespace
 
 JsonDocument::JsonDocument(std::string_view text, std::string source)
     : impl_(std::make_unique<Impl>()) {
   impl_->source = std::move(source);
-  PathTracker tracker(impl_->source);
-  try {
-    impl_->root = Json::parse(text.begin(), text.end(), std::ref(tracker));
-  } catch (const Json::out_of_range& e) {
-    auto number = overflowedNumber(e);
-    if (!number) throw SceneError(impl_->source + ": " + e.what());
-    throw SceneError(tracker.where() + ": expected a finite number, got " + *number);
-  } catch (const Json::exception& e) {
-    throw SceneError(impl_->source + ": " + syntaxMessage(e.what()));
-  }
+  impl_->root = json_detail::parseJson(text, impl_->source);
 }
 
 JsonDocument::~JsonDocument() = default;
