@@ -157,6 +157,10 @@ int main(int argc, char** argv) {
                  "On a lost connection, keep reconnecting for this many seconds")
       ->check(CLI::PositiveNumber);
   app.add_option("--frames", o.frames, "Stop after this many frames (default 10)");
+  app.add_option("--frame-timeout", o.frameTimeoutSeconds,
+                 "Fail when no frame arrives for this many seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--seconds", o.seconds, "Stop after this many seconds")
       ->check(CLI::PositiveNumber);
   app.add_option("--save", f.save, "Frames to save as PNG: indices and/or 'last', e.g. 0,5,last");

@@ -4,6 +4,9 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "render/texture/image_io.h"
@@ -66,6 +69,7 @@ class Runner {
 
   void run() {
     client_ = std::make_unique<ProbeClient>(o_.client);
+    lastFrameAt_ = Clock::now();
     report_.setWelcome(client_->welcome());
     const proto::Welcome& w = client_->welcome();
     scene_ = o_.scene ? findScene(w, *o_.scene) : w.currentScene;
@@ -82,6 +86,13 @@ class Runner {
   void bye() {
     client_->bye();
     client_->connection().waitForClose(Millis(1000));
+  }
+
+  /// What the run measured as a whole, also when it ended in an error.
+  void recordTotals() {
+    if (!started_) return;
+    report_.setElapsed(std::chrono::duration<double>(Clock::now() - *started_).count());
+    if (client_) report_.setAssetBytes(client_->assets().bytesReceived());
   }
 
  private:
@@ -109,6 +120,7 @@ class Runner {
     }
     report_.addReconnect();
     setUp(true);
+    lastFrameAt_ = Clock::now();
   }
 
   bool done(double t, bool scriptFinished) const {
@@ -135,7 +147,8 @@ class Runner {
   }
 
   void loop(ScriptRunner& script) {
-    auto start = Clock::now();
+    const auto start = Clock::now();
+    started_ = start;
     auto stopAt = o_.seconds ? start + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(*o_.seconds))
                              : Clock::time_point::max();
@@ -147,13 +160,12 @@ class Runner {
       try {
         handleEvents(events, script);
         step(state);
+        checkFramesArrive(state);
       } catch (...) {
         if (!o_.reconnectSeconds || !connectionLost(std::current_exception())) throw;
         reconnect(stopAt);
       }
     }
-    report_.setElapsed(std::chrono::duration<double>(Clock::now() - start).count());
-    report_.setAssetBytes(client_->assets().bytesReceived());
   }
 
   void step(const ScriptRunner::State& state) {
@@ -172,9 +184,29 @@ class Runner {
     receive(std::max(wait, Millis(1)));
   }
 
+  void checkFramesArrive(const ScriptRunner::State& state) const {
+    const double silent = std::chrono::duration<double>(Clock::now() - lastFrameAt_).count();
+    if (silent < o_.frameTimeoutSeconds) return;
+    std::string text = "no frame for " + seconds(o_.frameTimeoutSeconds) + " after " +
+                       std::to_string(report_.frames()) + " frames";
+    if (o_.frames) text += " of " + std::to_string(*o_.frames);
+    if (!state.moving)
+      text +=
+          ": with the camera still, a scene that does not move gets its draft and refinements "
+          "and then nothing new (use --path orbit, --seconds or fewer --frames)";
+    throw std::runtime_error(text);
+  }
+  static std::string seconds(double s) {
+    std::string text = std::to_string(s);
+    text.erase(text.find_last_not_of('0') + 1);
+    if (text.back() == '.') text.pop_back();
+    return text + " s";
+  }
+
   void receive(Millis timeout) {
     auto frame = client_->nextFrame(timeout);
     if (!frame) return;
+    lastFrameAt_ = Clock::now();
     size_t index = report_.frames();
     report_.add(*frame);
     if (std::find(o_.save.begin(), o_.save.end(), index) != o_.save.end())
@@ -190,6 +222,8 @@ class Runner {
   proto::WireCamera base_;
   std::optional<Pose> lastSent_;
   Clock::time_point nextCamera_ = Clock::now();
+  Clock::time_point lastFrameAt_;  // or when the connection was made
+  std::optional<Clock::time_point> started_;
   std::optional<ReceivedFrame> last_;
 };
 
@@ -201,8 +235,10 @@ Report runProbe(const RunOptions& options) {
     Runner runner(options, report);
     try {
       runner.run();
+      runner.recordTotals();
       runner.saveLast();
     } catch (...) {
+      runner.recordTotals();
       runner.saveLast();
       throw;
     }

@@ -123,6 +123,23 @@ TEST(ProbeProgram, TokenOutcomes) {
   EXPECT_EQ(right["frames"], 1);
 }
 
+TEST(ProbeProgram, GivesUpWhenNoFrameComes) {
+  ServerProcess server;
+  // With the animation paused a still camera gets a draft and its two
+  // refinements, then nothing new.
+  json r = probeJson(server.port(),
+                     {"--size", "160x120", "--frames", "10", "--frame-timeout", "1", "--set",
+                      "animation_paused=true", "--json"},
+                     1);
+  EXPECT_EQ(r["error"]["kind"], "probe");
+  EXPECT_EQ(r["frames"], 3);
+  EXPECT_EQ(r["error"]["text"].get<std::string>().rfind(
+                "no frame for 1 s after 3 frames of 10: with the camera still", 0),
+            0u)
+      << r.dump();
+  EXPECT_GE(r["seconds"].get<double>(), 1.0);
+}
+
 TEST(ProbeProgram, BadSettingIsAUsageError) {
   ServerProcess server;
   ProbeRun run = runProbe(server.port(), {"--set", "colour=red"});
