@@ -176,6 +176,8 @@ FastScene::FastScene(const World& world, const FastOptions& options, const FastS
   impl_->options = options;
   impl_->parts[0] = reuse ? previous->impl_->parts[0] : buildPart(world, false, options);
   impl_->parts[1] = buildPart(world, true, options);
+  impl_->manyPrimitives =
+      impl_->parts[0]->bounded.size() + impl_->parts[1]->bounded.size() > Impl::kManyPrimitives;
   for (const LightAt& light : world.lights()) impl_->lights.push_back(light.position);
   impl_->buildMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -89,6 +89,11 @@ struct FastScene::Impl {
   std::vector<Vec3> lights;                    // where the world's lights are at this frame
   double buildMs = 0;
 
+  // More bounded primitives than a core's cache holds (about 2 MB of
+  // them): shading then prefetches the primitives a packet hit.
+  bool manyPrimitives = false;
+  static constexpr size_t kManyPrimitives = 1 << 15;
+
   const fast::Primitive& primitive(int32_t id) const {
     const fast::Part& part = *parts[(id & fast::kPartBit) ? 1 : 0];
     int32_t index = id & fast::kIndexMask;

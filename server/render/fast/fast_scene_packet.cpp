@@ -224,6 +224,15 @@ vmask<N> FastScene::occludedLanes(const RayPacket<N>& r, vmask<N> active, int pa
 template <int N>
 void FastScene::shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool texturesOn,
                                 SurfacePacket<N>& out) const {
+  // Among a million small objects each primitive a packet hit is a cache
+  // miss: ask for them all at once rather than one after the other.
+  if (impl_->manyPrimitives) {
+    for (vimask<N> left = toIntMask<N>(hit); stdx::any_of(left);) {
+      const int32_t id = r.prim[stdx::find_first_set(left)];
+      left = left && r.prim != id;
+      __builtin_prefetch(&impl_->primitive(id));
+    }
+  }
   vimask<N> remaining = toIntMask<N>(hit);
   while (stdx::any_of(remaining)) {
     const int32_t id = r.prim[stdx::find_first_set(remaining)];
