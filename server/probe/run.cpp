@@ -187,7 +187,7 @@ class Runner {
   void checkFramesArrive(const ScriptRunner::State& state) const {
     const double silent = std::chrono::duration<double>(Clock::now() - lastFrameAt_).count();
     if (silent < o_.frameTimeoutSeconds) return;
-    std::string text = "no frame for " + seconds(o_.frameTimeoutSeconds) + " after " +
+    std::string text = "no frame for " + secondsText(o_.frameTimeoutSeconds) + " after " +
                        std::to_string(report_.frames()) + " frames";
     if (o_.frames) text += " of " + std::to_string(*o_.frames);
     if (!state.moving)
@@ -196,7 +196,7 @@ class Runner {
           "and then nothing new (use --path orbit, --seconds or fewer --frames)";
     throw std::runtime_error(text);
   }
-  static std::string seconds(double s) {
+  static std::string secondsText(double s) {
     std::string text = std::to_string(s);
     text.erase(text.find_last_not_of('0') + 1);
     if (text.back() == '.') text.pop_back();
