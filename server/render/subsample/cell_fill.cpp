@@ -93,11 +93,13 @@ struct Corners : grid::CellCorners {
 
 void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
                      uint8_t* image) {
+  // The corner colours copied out: read through the samples, every row
+  // would load them again, since the image's bytes may alias anything.
   const Corners q(g, cell);
+  const grid::Rgb a = q.a.color, b = q.b.color, c = q.c.color, d = q.d.color;
   fillGroups(g, box, image, [&](const Weights& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
-    return pixelWords(q.blend(k, [](const grid::Sample& s) { return s.color.r; }),
-                      q.blend(k, [](const grid::Sample& s) { return s.color.g; }),
-                      q.blend(k, [](const grid::Sample& s) { return s.color.b; }));
+    return pixelWords(k.blend(a.r, b.r, c.r, d.r), k.blend(a.g, b.g, c.g, d.g),
+                      k.blend(a.b, b.b, c.b, d.b));
   });
 }
 
