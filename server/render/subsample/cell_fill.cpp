@@ -81,21 +81,13 @@ PAPRSEK_SIMD_INLINE void fillGroups(const grid::GridFrame& g, const grid::CellBo
 
 float component(const grid::Rgb& c, int a) { return a == 0 ? c.r : (a == 1 ? c.g : c.b); }
 
-struct Corners : grid::CellCorners {
-  using CellCorners::CellCorners;
-  template <class Get>
-  PAPRSEK_SIMD_INLINE V blend(const Weights& k, Get&& get) const {
-    return k.blend(get(a), get(b), get(c), get(d));
-  }
-};
-
 }  // namespace
 
 void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
                      uint8_t* image) {
   // The corner colours copied out: read through the samples, every row
   // would load them again, since the image's bytes may alias anything.
-  const Corners q(g, cell);
+  const grid::CellCorners q(g, cell);
   const grid::Rgb a = q.a.color, b = q.b.color, c = q.c.color, d = q.d.color;
   fillGroups(g, box, image, [&](const Weights& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
     return pixelWords(k.blend(a.r, b.r, c.r, d.r), k.blend(a.g, b.g, c.g, d.g),
@@ -105,23 +97,30 @@ void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const gri
 
 void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
                   const TextureTable& textures, uint8_t* image) {
-  const Corners q(g, cell);
+  const grid::CellCorners q(g, cell);
   const int32_t texture = q.a.texture;
   // Perspective-correct, as reconstruct.cpp: u / z, v / z and 1 / z blend.
   const float qa = 1 / q.a.depth, qb = 1 / q.b.depth, qc = 1 / q.c.depth, qd = 1 / q.d.depth;
+  // The corners' terms copied out, as in interpolateCell.
+  const float ua = q.a.u * qa, ub = q.b.u * qb, uc = q.c.u * qc, ud = q.d.u * qd;
+  const float va = q.a.v * qa, vb = q.b.v * qb, vc = q.c.v * qc, vd = q.d.v * qd;
+  const grid::Rgb modulate[4] = {q.a.modulate, q.b.modulate, q.c.modulate, q.d.modulate};
+  const grid::Rgb add[4] = {q.a.add, q.b.add, q.c.add, q.d.add};
   fillGroups(g, box, image, [&](const Weights& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
     const V w = k.blend(qa, qb, qc, qd);
-    const V u = k.blend(q.a.u * qa, q.b.u * qb, q.c.u * qc, q.d.u * qd) / w;
-    const V v = k.blend(q.a.v * qa, q.b.v * qb, q.c.v * qc, q.d.v * qd) / w;
+    const V u = k.blend(ua, ub, uc, ud) / w;
+    const V v = k.blend(va, vb, vc, vd) / w;
     Vec2 uv[L];
     for (int i = 0; i < n; ++i) uv[i] = {u[i], v[i]};
     Color texel[L] = {};
     textures.sampleMany(texture, uv, n, texel);
+    auto blendOf = [&](const grid::Rgb* c, int a) PAPRSEK_SIMD_INLINE_LAMBDA {
+      return k.blend(component(c[0], a), component(c[1], a), component(c[2], a),
+                     component(c[3], a));
+    };
     auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
       const V t([&](int i) { return texel[i][a]; });
-      const V m = q.blend(k, [&](const grid::Sample& s) { return component(s.modulate, a); });
-      const V add = q.blend(k, [&](const grid::Sample& s) { return component(s.add, a); });
-      return t * m + add;
+      return t * blendOf(modulate, a) + blendOf(add, a);
     };
     return pixelWords(channel(0), channel(1), channel(2));
   });
