@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--frames", o.frames, "Stop after this many frames (default 10)");
   app.add_option("--frame-timeout", o.frameTimeoutSeconds,
-                 "Fail when no frame arrives for this many seconds")
+                 "Fail when no frame arrives for this many seconds (runs that end on --frames)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--seconds", o.seconds, "Stop after this many seconds")

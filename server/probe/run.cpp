@@ -184,12 +184,15 @@ class Runner {
     receive(std::max(wait, Millis(1)));
   }
 
+  /// Only a run that ends on its frame count can wait for ever: one with
+  /// --seconds or a script to its end stops when it said it would.
   void checkFramesArrive(const ScriptRunner::State& state) const {
+    if (!o_.frames || o_.seconds || o_.endWithScript) return;
     const double silent = std::chrono::duration<double>(Clock::now() - lastFrameAt_).count();
     if (silent < o_.frameTimeoutSeconds) return;
     std::string text = "no frame for " + secondsText(o_.frameTimeoutSeconds) + " after " +
-                       std::to_string(report_.frames()) + " frames";
-    if (o_.frames) text += " of " + std::to_string(*o_.frames);
+                       std::to_string(report_.frames()) + " frames of " +
+                       std::to_string(*o_.frames);
     if (!state.moving)
       text +=
           ": with the camera still, a scene that does not move gets its draft and refinements "

@@ -28,9 +28,10 @@ struct RunOptions {
   /// When the connection is lost (or the server shuts down), keep trying to
   /// connect again for this many seconds, then carry on where it was.
   std::optional<double> reconnectSeconds;
-  /// Give up, with an error, when no frame arrives for this many seconds:
-  /// a still camera on a scene that does not move gets its draft and
-  /// refinements and then nothing more, and a stalled server sends nothing.
+  /// A run that ends on its frame count alone gives up, with an error, when
+  /// no frame arrives for this many seconds: a still camera on a scene that
+  /// does not move gets its draft and refinements and then nothing more,
+  /// and a stalled server sends nothing.
   double frameTimeoutSeconds = 20;
 };
 

@@ -140,6 +140,15 @@ TEST(ProbeProgram, GivesUpWhenNoFrameComes) {
   EXPECT_GE(r["seconds"].get<double>(), 1.0);
 }
 
+TEST(ProbeProgram, TimedRunOutlastsTheFrameTimeout) {
+  ServerProcess server;
+  json r = probeJson(server.port(), {"--size", "160x120", "--seconds", "2", "--frame-timeout",
+                                     "0.5", "--set", "animation_paused=true", "--json"});
+  EXPECT_TRUE(r["error"].is_null()) << r.dump();
+  EXPECT_EQ(r["frames"], 3);
+  EXPECT_GE(r["seconds"].get<double>(), 2.0);
+}
+
 TEST(ProbeProgram, BadSettingIsAUsageError) {
   ServerProcess server;
   ProbeRun run = runProbe(server.port(), {"--set", "colour=red"});
