@@ -51,16 +51,12 @@ class DocumentBuilder final : public nlohmann::json_sax<Json> {
 
   bool key(string_t& k) override {
     Frame& f = frames_.back();
-    if (!f.keys.insert(k).second) {
-      f.key = std::move(k);
-      throw SceneError(where() + ": duplicate field");
-    }
+    f.key = std::move(k);
+    if (!f.keys.insert(f.key).second) throw SceneError(where() + ": duplicate field");
     // Keys are unique (just checked), so the member is appended rather
     // than looked up among the object's others.
     auto& members = static_cast<Json::object_t::Container&>(f.value->get_ref<Json::object_t&>());
-    members.emplace_back(k, nullptr);
-    member_ = &members.back().second;
-    f.key = std::move(k);
+    member_ = &members.emplace_back(f.key, nullptr).second;
     return true;
   }
 
@@ -148,11 +144,8 @@ std::string escapePointerToken(std::string_view key) {
 
 Json parseJson(std::string_view text, const std::string& source) {
   DocumentBuilder builder(source);
-  try {
-    Json::sax_parse(text.begin(), text.end(), &builder);
-  } catch (const Json::exception& e) {  // thrown by the parser itself, not through parse_error
-    throw SceneError(source + ": " + syntaxMessage(e.what()));
-  }
+  // The parser reports every error to the builder, which throws.
+  Json::sax_parse(text.begin(), text.end(), &builder);
   return builder.take();
 }
 

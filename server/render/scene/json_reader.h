@@ -1,7 +1,7 @@
 #pragma once
 // Reading JSON with exact messages: every value knows its JSON pointer, so
 // errors read "<source>: <pointer>: expected <what>, got <value>". Throws
-// SceneError. nlohmann-json stays inside json_reader.cpp and json_parse.cpp.
+// SceneError. nlohmann-json stays inside json_reader.cpp and json_parse.{h,cpp}.
 
 #include <cstdint>
 #include <functional>
