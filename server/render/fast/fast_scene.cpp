@@ -79,6 +79,17 @@ void packPrimitives(Part& part) {
   }
 }
 
+/// The spheres of a part of spheres only, as columns (their radii squared).
+fast::SphereColumns sphereColumns(std::span<const fast::PackedPrimitive> packed) {
+  fast::SphereColumns s;
+  s.resize(packed.size());
+  for (size_t i = 0; i < packed.size(); ++i) {
+    s.x[i] = packed[i].a.x, s.y[i] = packed[i].a.y, s.z[i] = packed[i].a.z;
+    s.r2[i] = packed[i].e1.y;
+  }
+  return s;
+}
+
 /// The BVH, with the primitives moved into its leaf order and spheres and
 /// triangles packed for the packet kernels.
 void buildBvh(Part& part, std::span<const Aabb> boxes) {
@@ -114,6 +125,8 @@ void buildBvh(Part& part, std::span<const Aabb> boxes) {
   part.wide = WideBvh::collapse(part.bvh);
   packPrimitives(part);
   part.allSpheres = part.spheres.size() == part.packed.size();
+  if (part.allSpheres && part.precomputed && part.packed.size() > fast::kManyPrimitives)
+    part.columns = sphereColumns(part.packed);
   part.testWhole = part.packed.size() <= fast::kTestWholeLimit &&
                    std::all_of(part.packed.begin(), part.packed.end(), [](const auto& p) {
                      return p.kind != fast::PackedPrimitive::Other;
@@ -177,7 +190,7 @@ FastScene::FastScene(const World& world, const FastOptions& options, const FastS
   impl_->parts[0] = reuse ? previous->impl_->parts[0] : buildPart(world, false, options);
   impl_->parts[1] = buildPart(world, true, options);
   impl_->manyPrimitives =
-      impl_->parts[0]->bounded.size() + impl_->parts[1]->bounded.size() > Impl::kManyPrimitives;
+      impl_->parts[0]->bounded.size() + impl_->parts[1]->bounded.size() > fast::kManyPrimitives;
   for (const LightAt& light : world.lights()) impl_->lights.push_back(light.position);
   impl_->buildMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

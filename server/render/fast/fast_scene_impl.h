@@ -8,9 +8,14 @@
 #include "render/accel/kdtree.h"
 #include "render/accel/wide_bvh.h"
 #include "render/fast/fast_scene.h"
+#include "render/fast/sphere_columns.h"
 #include "render/geometry/mesh.h"
 
 namespace paprsek::fast {
+
+/// More bounded primitives than a core's cache holds (about 2 MB of them):
+/// past this, the walks and shading wait on memory more than on arithmetic.
+inline constexpr size_t kManyPrimitives = size_t(1) << 15;
 
 /// Parts of at most this many packed primitives are tested whole.
 inline constexpr uint32_t kTestWholeLimit = 8;
@@ -60,6 +65,9 @@ struct Part {
   bool precomputed = true;
   std::vector<uint32_t> spheres;  // BVH: the packed slots of the spheres
   bool allSpheres = false;        // BVH: every primitive a sphere (its slot its index)
+  // BVH of many spheres (kManyPrimitives), precomputed: their columns;
+  // empty otherwise. Below that the packed primitives serve as well.
+  SphereColumns columns;
   Bvh bvh;
   WideBvh wide;  // the BVH collapsed for coherent packets
   KdTree kd;
@@ -89,10 +97,9 @@ struct FastScene::Impl {
   std::vector<Vec3> lights;                    // where the world's lights are at this frame
   double buildMs = 0;
 
-  // More bounded primitives than a core's cache holds (about 2 MB of
-  // them): shading then prefetches the primitives a packet hit.
+  // More bounded primitives than a core's cache holds (kManyPrimitives):
+  // shading then prefetches the primitives a packet hit.
   bool manyPrimitives = false;
-  static constexpr size_t kManyPrimitives = 1 << 15;
 
   const fast::Primitive& primitive(int32_t id) const {
     const fast::Part& part = *parts[(id & fast::kPartBit) ? 1 : 0];

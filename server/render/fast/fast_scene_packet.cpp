@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "render/core/tracer.h"
+#include "render/fast/column_kernels.h"
 #include "render/fast/packet_kernels.h"
 #include "render/fast/packet_walk.h"
 
@@ -111,6 +112,13 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
       continue;
     }
     forEachLeaf(part, r, active, [&](LeafSlots prims, vmask<N> reach) {
+      if (fast::fewLanes<N>(part.columns, reach)) {
+        fast::nearestInColumns(part.columns, pi, prims, r, reach, c,
+                               [](const fast::ColumnChunk& s, const fast::LaneRay& ray, float& t) {
+                                 return fast::nearestHit(s, ray, t);
+                               });
+        return vmask<N>(false);
+      }
       for (uint32_t index : prims) {
         vfloat<N> t(0.0f), u(0.0f), v(0.0f);
         const vmask<N> hit = slotTest(part, index, pre, r, reach, c, t, u, v);
@@ -184,6 +192,12 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
       fromEnds = fromCloserEnds(r, open, hints.light != nullptr, reversed);
     const RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
     forEachLeaf(part, walked, open, [&](LeafSlots prims, vmask<N> reach) {
+      const vmask<N> unblocked = reach && !blocked;
+      if (fast::fewLanes<N>(part.columns, unblocked)) {
+        blocked = blocked ||
+                  fast::blockedInColumns(part.columns, pi, prims, walked, unblocked, blocker, c);
+        return blocked;
+      }
       for (uint32_t index : prims) {
         vmask<N> lanes = reach && !blocked;
         const fast::PackedPrimitive& packed = part.packed[index];

@@ -2,6 +2,7 @@
 // 3.1.2) and, inside a render tile, only the objects of its screen-space
 // list (3.1.4), nearest first; parts not listed are walked as usual.
 
+#include "render/fast/column_kernels.h"
 #include "render/fast/eye_kernels.h"
 #include "render/fast/packet_kernels.h"
 #include "render/fast/packet_walk.h"
@@ -96,7 +97,13 @@ void FastScene::intersectPrimary(RayPacket<N>& r, vmask<N> active, const Primary
       continue;
     }
     auto leaf = [&](LeafSlots prims, vmask<N> reach) {
-      for (uint32_t index : prims) test.bounded(part, pi, index, r, reach);
+      if (f.eyeRelative && fast::fewLanes<N>(part.columns, reach))
+        fast::nearestInColumns(part.columns, pi, prims, r, reach, c,
+                               [&](const fast::ColumnChunk& s, const fast::LaneRay& ray, float& t) {
+                                 return fast::nearestEyeHit(s, f.eye, ray, t);
+                               });
+      else
+        for (uint32_t index : prims) test.bounded(part, pi, index, r, reach);
       return vmask<N>(false);
     };
     if (f.eyeRelative && part.precomputed && part.allSpheres)

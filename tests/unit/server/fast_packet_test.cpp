@@ -10,6 +10,8 @@
 #include "render/geometry/primitives.h"
 #include "render/scene/scene_loader.h"
 
+#include "many_spheres.h"
+
 namespace paprsek {
 namespace {
 
@@ -28,8 +30,8 @@ TYPED_TEST_SUITE(PacketQueries, Widths);
 /// Packets of pixel blocks from the scene camera, some lanes inactive,
 /// against the same rays one by one.
 template <int N>
-void checkScene(const char* name) {
-  Scene scene = loadScene(kScenes / (std::string(name) + ".json"));
+void checkScene(const Scene& scene) {
+  const std::string& name = scene.name;
   World world(scene, 0.7);
   FastScene fast(world, {});
   const CameraSpec& cs = scene.camera;
@@ -77,8 +79,8 @@ void checkScene(const char* name) {
 /// end (their ends lie closer together than their origins), and must find
 /// them blocked as the single rays are, but for rounding at the very ends.
 template <int N>
-void checkShadowsToALight(const char* name) {
-  Scene scene = loadScene(kScenes / (std::string(name) + ".json"));
+void checkShadowsToALight(const Scene& scene) {
+  const std::string& name = scene.name;
   World world(scene, 0.7);
   FastScene fast(world, {});
   const Vec3 light = world.lights().at(0).position;
@@ -185,14 +187,24 @@ TYPED_TEST(PacketQueries, ShadowVolumesKeepEveryBlockedLane) {
   for (const char* name : {"spheres", "mirrors"}) checkShadowVolumes<TypeParam::value>(name);
 }
 
+Scene shipped(const char* name) { return loadScene(kScenes / (std::string(name) + ".json")); }
+
 TYPED_TEST(PacketQueries, ShadowRaysToALightAgreeWithSingleRays) {
   for (const char* name : {"spheres", "mirrors", "csg", "mesh"})
-    checkShadowsToALight<TypeParam::value>(name);
+    checkShadowsToALight<TypeParam::value>(shipped(name));
 }
 
 TYPED_TEST(PacketQueries, AgreeWithSingleRays) {
   for (const char* name : {"spheres", "mirrors", "textured", "csg", "glass", "mesh"})
-    checkScene<TypeParam::value>(name);
+    checkScene<TypeParam::value>(shipped(name));
+}
+
+// Past fast::kManyPrimitives spheres the few lanes that reach a leaf are
+// tested one by one against its spheres side by side.
+TYPED_TEST(PacketQueries, ManySmallSpheresAgreeWithSingleRays) {
+  const Scene scene = test::manySpheres(40000);
+  checkScene<TypeParam::value>(scene);
+  checkShadowsToALight<TypeParam::value>(scene);
 }
 
 }  // namespace

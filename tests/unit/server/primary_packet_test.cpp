@@ -13,6 +13,8 @@
 #include "render/geometry/primitives.h"
 #include "render/scene/scene_loader.h"
 
+#include "many_spheres.h"
+
 namespace paprsek {
 namespace {
 
@@ -53,8 +55,8 @@ void checkPackets(const FastScene& fast, const Camera& camera, const PrimaryFram
 
 class PrimaryPackets : public testing::TestWithParam<const char*> {};
 
-TEST_P(PrimaryPackets, MatchSingleRaysWithEverySwitch) {
-  const Scene scene = loadScene(kScenes / (std::string(GetParam()) + ".json"));
+/// Every switch of the primary query, with and without precompute.
+void checkEverySwitch(const Scene& scene) {
   const World world(scene, 0.4);
   const CameraSpec& cs = scene.camera;
   const Camera camera = *Camera::lookAt(cs.eye, cs.target, cs.up, cs.fovY);
@@ -71,10 +73,20 @@ TEST_P(PrimaryPackets, MatchSingleRaysWithEverySwitch) {
       Mismatches m;
       checkPackets(fast, camera, frame, m);
       EXPECT_LE(m.wrong, m.lanes / 1000)
-          << GetParam() << ": precompute " << precompute << ", eye at origin " << s.eyeAtOrigin
+          << scene.name << ": precompute " << precompute << ", eye at origin " << s.eyeAtOrigin
           << ", screen bounds " << s.screenBounds;
     }
   }
+}
+
+TEST_P(PrimaryPackets, MatchSingleRaysWithEverySwitch) {
+  checkEverySwitch(loadScene(kScenes / (std::string(GetParam()) + ".json")));
+}
+
+// Past fast::kManyPrimitives spheres the few lanes that reach a leaf are
+// tested one by one against its spheres side by side.
+TEST(PrimaryPackets, ManySmallSpheresMatchSingleRays) {
+  checkEverySwitch(test::manySpheres(40000));
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PrimaryPackets,
