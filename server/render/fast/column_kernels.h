@@ -16,6 +16,7 @@
 #include "render/core/counters.h"
 #include "render/fast/fast_scene_impl.h"
 #include "render/fast/packet_kernels.h"
+#include "render/fast/primary_frame.h"
 #include "render/fast/sphere_columns.h"
 
 namespace paprsek::fast {
@@ -60,6 +61,12 @@ PAPRSEK_SIMD_INLINE unsigned laneBits(vmask<N> m) {
   unsigned bits = 0;
   for (int k = 0; k < N; ++k) bits |= unsigned(m[k]) << k;
   return bits;
+}
+
+/// The eye-relative terms of the sphere in `slot`, as eyeSphere works them out.
+inline EyeSphere eyeSphere(const SphereColumns& s, uint32_t slot, Vec3 eye) {
+  const Vec3 p = Vec3{s.x[slot], s.y[slot], s.z[slot]} - eye;
+  return {p, dot(p, p) - s.r2[slot], s.r2[slot]};
 }
 
 /// The spheres of slots [at, at + kWidth) as lanes, those from `count` on

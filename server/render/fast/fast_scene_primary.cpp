@@ -25,10 +25,13 @@ constexpr size_t kListedLimit = 4096;
 constexpr size_t kSpheresPerTask = 1 << 15;
 
 /// The eye-relative terms of a part's spheres and planes (the spheres' on
-/// `pool`, when given and they are many: a million take about 3 ms).
+/// `pool`, when given and they are many). A part with sphere columns gets
+/// its spheres' terms from them at each test instead: among that many
+/// spheres, most are tested by no packet in a frame, and a pass over them
+/// all costs more than it saves (a million take about 3 ms).
 void prepareEye(const Part& part, Vec3 eye, std::vector<fast::EyeSphere>& spheres,
                 std::vector<float>& sides, ThreadPool* pool) {
-  spheres.resize(part.spheres.size());
+  spheres.resize(part.columns.empty() ? part.spheres.size() : 0);
   auto range = [&](size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k) {
       const fast::PackedPrimitive& p = part.packed[part.spheres[k]];

@@ -35,7 +35,9 @@ struct PrimaryTests {
     vmask<N> hit;
     if (f.eyeRelative && pre && part.allSpheres) {
       // Every slot a sphere whose slot is its index: the packed primitive is not read.
-      hit = lanes && fast::eyeSphereHits(r, f.spheres[pi][index], t);
+      const fast::EyeSphere s =
+          part.columns.empty() ? f.spheres[pi][index] : fast::eyeSphere(part.columns, index, f.eye);
+      hit = lanes && fast::eyeSphereHits(r, s, t);
     } else {
       const PackedPrimitive& p = part.packed[index];
       if (p.kind == PackedPrimitive::Other)
@@ -106,7 +108,9 @@ void FastScene::intersectPrimary(RayPacket<N>& r, vmask<N> active, const Primary
         for (uint32_t index : prims) test.bounded(part, pi, index, r, reach);
       return vmask<N>(false);
     };
-    if (f.eyeRelative && part.precomputed && part.allSpheres)
+    if (!part.columns.empty())
+      fast::forEachLeaf(part, r, active, leaf, fast::PrefetchColumns{&part.columns});
+    else if (f.eyeRelative && part.precomputed && part.allSpheres)
       fast::forEachLeaf(part, r, active, leaf,
                         fast::PrefetchSlots<fast::EyeSphere>{f.spheres[pi].data()});
     else

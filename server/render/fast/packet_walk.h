@@ -30,6 +30,17 @@ struct PrefetchSlots {
   }
 };
 
+/// Prefetches the sphere columns of slots [first, first + count).
+struct PrefetchColumns {
+  const SphereColumns* columns;
+  void operator()(uint32_t first, uint32_t count) const {
+    for (const std::vector<float>* c : {&columns->x, &columns->y, &columns->z, &columns->r2}) {
+      __builtin_prefetch(c->data() + first);
+      __builtin_prefetch(c->data() + first + count - 1);
+    }
+  }
+};
+
 /// Runs `leaf(slots, reach)` over the leaves the active lanes reach (the
 /// parts are in leaf order: the slots are the primitives' indices): all
 /// primitives at once in a part tested whole, else the wide BVH when the

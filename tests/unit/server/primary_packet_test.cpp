@@ -104,6 +104,12 @@ TEST(PrimaryPackets, ManySpheresGetTheSameEyeTermsOnAPool) {
         std::make_shared<Sphere>(Vec3{coordinate(rng), coordinate(rng), coordinate(rng)}, 0.05f, 0);
     scene.objects.push_back(std::move(o));
   }
+  // A triangle among them: a part of spheres only would take its spheres'
+  // terms from their columns at each test instead.
+  SceneObject triangle;
+  triangle.shape =
+      std::make_shared<Triangle>(std::array<Vec3, 3>{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}, 0);
+  scene.objects.push_back(std::move(triangle));
   World world(scene, 0);
   FastScene fast(world, {});
   auto camera = Camera::lookAt({0, 5, 40}, {0, 0, 0}, {0, 1, 0}, 50);
