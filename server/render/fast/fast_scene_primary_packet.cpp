@@ -108,7 +108,7 @@ void FastScene::intersectPrimary(RayPacket<N>& r, vmask<N> active, const Primary
         for (uint32_t index : prims) test.bounded(part, pi, index, r, reach);
       return vmask<N>(false);
     };
-    if (!part.columns.empty())
+    if (f.eyeRelative && !part.columns.empty())
       fast::forEachLeaf(part, r, active, leaf, fast::PrefetchColumns{&part.columns});
     else if (f.eyeRelative && part.precomputed && part.allSpheres)
       fast::forEachLeaf(part, r, active, leaf,
