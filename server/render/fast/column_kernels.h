@@ -4,8 +4,9 @@
 // (about three of sixteen among a million): testing each sphere against
 // the whole packet then leaves most lanes idle, while testing each of those
 // few rays against all the leaf's spheres at once fills them, and primary
-// and shadow rays read the same compact columns. The formulas are the
-// packet kernels', with rays and spheres trading places.
+// and shadow rays read the same compact columns. The kernels are the
+// packet ones (sphereHitsOf and the like), given the ray on every lane and
+// one sphere per lane.
 
 #include <algorithm>
 #include <bit>
@@ -14,6 +15,7 @@
 
 #include "render/accel/bvh.h"
 #include "render/core/counters.h"
+#include "render/fast/eye_kernels.h"
 #include "render/fast/fast_scene_impl.h"
 #include "render/fast/packet_kernels.h"
 #include "render/fast/primary_frame.h"
@@ -32,10 +34,10 @@ PAPRSEK_SIMD_INLINE bool fewLanes(const SphereColumns& s, vmask<N> lanes) {
   return !s.empty() && stdx::popcount(lanes) <= N / 2;
 }
 
-/// One ray, one value per axis.
+/// One ray with its values on every lane, for the sphere kernels
+/// (sphereHitsOf and the like) against a chunk of spheres.
 struct LaneRay {
-  Vec3 o, d;
-  float tMin, tMax;
+  ColumnLanes ox, oy, oz, dx, dy, dz, tMin, tMax;
 };
 
 /// A packet's rays as plain arrays, read lane by lane (taken out of a
@@ -51,7 +53,7 @@ struct PacketLanes {
     r.tMin.copy_to(tMin, stdx::element_aligned), r.tMax.copy_to(tMax, stdx::element_aligned);
   }
   LaneRay operator[](int lane) const {
-    return {{ox[lane], oy[lane], oz[lane]}, {dx[lane], dy[lane], dz[lane]}, tMin[lane], tMax[lane]};
+    return {ox[lane], oy[lane], oz[lane], dx[lane], dy[lane], dz[lane], tMin[lane], tMax[lane]};
   }
 };
 
@@ -83,110 +85,62 @@ struct ColumnChunk {
         valid(ColumnLanes([](int k) { return float(k); }) < float(count)) {}
 };
 
-/// The first sphere whose surface the segment (tMin, tMax) crosses, or
-/// -1: sphereCrossed. `a` is the ray's squared direction length.
-PAPRSEK_SIMD_INLINE int firstCrossed(const ColumnChunk& s, const LaneRay& ray, float a) {
-  const ColumnLanes ocx = ray.o.x - s.x, ocy = ray.o.y - s.y, ocz = ray.o.z - s.z;
-  const ColumnLanes b = ocx * ray.d.x + ocy * ray.d.y + ocz * ray.d.z;
-  const ColumnLanes sc = b / a;  // the closest approach is at t = -sc
-  const ColumnLanes lx = ocx - ray.d.x * sc, ly = ocy - ray.d.y * sc, lz = ocz - ray.d.z * sc;
-  const ColumnMask near = s.valid && lx * lx + ly * ly + lz * lz <= s.r2;
-  if (stdx::none_of(near)) return -1;
-  auto outside = [&](float t) PAPRSEK_SIMD_INLINE_LAMBDA {
-    const ColumnLanes qx = ocx + ray.d.x * t, qy = ocy + ray.d.y * t, qz = ocz + ray.d.z * t;
-    return qx * qx + qy * qy + qz * qz > s.r2;
-  };
-  const ColumnMask first = outside(ray.tMin);
-  const ColumnMask last =
-      ray.tMax == std::numeric_limits<float>::infinity() ? ColumnMask(true) : outside(ray.tMax);
-  const ColumnLanes closest = -sc;
-  const ColumnMask crossed =
-      near && ((first != last) || (first && last && closest > ray.tMin && closest < ray.tMax));
+/// The first sphere whose surface the ray's segment crosses, or -1.
+PAPRSEK_SIMD_INLINE int firstCrossed(const ColumnChunk& s, const LaneRay& ray) {
+  const ColumnMask crossed = s.valid && sphereCrossedOf(ray, s.x, s.y, s.z, s.r2);
   return stdx::any_of(crossed) ? stdx::find_first_set(crossed) : -1;
 }
 
-/// Of the lanes `hit` with their roots t0, t1, the nearest root in (tMin,
-/// tMax) over all lanes into `t`, and its lane (the first of equals, as
-/// the packet path keeps), or -1: nearestRoot, then the nearest sphere.
-PAPRSEK_SIMD_INLINE int nearestRootLane(const LaneRay& ray, ColumnMask hit, const ColumnLanes& t0,
-                                        const ColumnLanes& t1, float& t) {
-  const ColumnLanes lo = vmin(t0, t1), hi = vmax(t0, t1);
-  const ColumnMask nearOk = lo > ray.tMin && lo < ray.tMax;
-  const ColumnMask farOk = hi > ray.tMin && hi < ray.tMax;
-  ColumnLanes root = hi;
-  where(nearOk, root) = lo;
-  hit = hit && (nearOk || farOk);
+/// Of the spheres `hit` at distances `root`, the nearest's lane (the first
+/// of equals, as the packet path keeps) with its distance into `t`, or -1.
+PAPRSEK_SIMD_INLINE int nearestLane(ColumnMask hit, ColumnLanes root, float& t) {
   if (stdx::none_of(hit)) return -1;
   where(!hit, root) = std::numeric_limits<float>::infinity();
   t = vhmin(root);
   return stdx::find_first_set(hit && root == t);
 }
 
-/// The nearest sphere hit within (tMin, tMax), or -1, with its distance
-/// in `t`: sphereHits.
+/// The nearest sphere the ray hits within its segment, or -1, with its
+/// distance in `t`.
 PAPRSEK_SIMD_INLINE int nearestHit(const ColumnChunk& s, const LaneRay& ray, float& t) {
-  const ColumnLanes ocx = ray.o.x - s.x, ocy = ray.o.y - s.y, ocz = ray.o.z - s.z;
-  const float a = dot(ray.d, ray.d);
-  const ColumnLanes b = ocx * ray.d.x + ocy * ray.d.y + ocz * ray.d.z;
-  const ColumnLanes sc = b / a;
-  const ColumnLanes lx = ocx - ray.d.x * sc, ly = ocy - ray.d.y * sc, lz = ocz - ray.d.z * sc;
-  const ColumnLanes disc = a * (s.r2 - (lx * lx + ly * ly + lz * lz));
-  const ColumnMask hit = s.valid && disc >= 0;
-  if (stdx::none_of(hit)) return -1;
-  const ColumnLanes c = ocx * ocx + ocy * ocy + ocz * ocz - s.r2;
-  const ColumnLanes sq = stdx::sqrt(vmax(disc, ColumnLanes(0.0f)));
-  ColumnLanes q = sq - b;
-  where(b > 0, q) = -(b + sq);
-  ColumnLanes t0 = q / a, t1 = c / q;
-  where(disc == 0, t0) = -b / a;
-  where(disc == 0, t1) = t0;
-  return nearestRootLane(ray, hit, t0, t1, t);
+  ColumnLanes root;
+  return nearestLane(s.valid && sphereHitsOf(ray, s.x, s.y, s.z, s.r2, root), root, t);
 }
 
-/// As nearestHit for an eye ray (unit direction `ray.d` from `eye`), with
-/// the spheres' eye-relative terms worked out here as eyeSphere does:
-/// eyeSphereHits.
+/// As nearestHit for an eye ray (unit direction from `eye`), with the
+/// spheres' eye-relative terms worked out here as eyeSphere does.
 PAPRSEK_SIMD_INLINE int nearestEyeHit(const ColumnChunk& s, Vec3 eye, const LaneRay& ray,
                                       float& t) {
   const ColumnLanes px = s.x - eye.x, py = s.y - eye.y, pz = s.z - eye.z;
-  const ColumnLanes b = ray.d.x * px + ray.d.y * py + ray.d.z * pz;
-  const ColumnLanes lx = px - ray.d.x * b, ly = py - ray.d.y * b, lz = pz - ray.d.z * b;
-  const ColumnLanes disc = s.r2 - (lx * lx + ly * ly + lz * lz);
-  const ColumnMask hit = s.valid && disc >= 0;
-  if (stdx::none_of(hit)) return -1;
   const ColumnLanes c = px * px + py * py + pz * pz - s.r2;
-  const ColumnLanes sq = stdx::sqrt(vmax(disc, ColumnLanes(0.0f)));
-  ColumnLanes q = b + sq;
-  where(b < 0, q) = b - sq;
-  ColumnLanes t0 = q, t1 = c / q;
-  where(disc == 0, t1) = b;
-  where(disc == 0, t0) = b;
-  return nearestRootLane(ray, hit, t0, t1, t);
+  ColumnLanes root;
+  return nearestLane(s.valid && eyeSphereHitsOf(ray, px, py, pz, c, s.r2, root), root, t);
 }
 
 /// Each of `lanes` against the spheres of leaf `prims` of part `pi`, its
-/// nearest hit committed into `r`. `nearest(chunk, ray, t)` is one of the
-/// kernels above.
-template <int N, class Nearest>
+/// nearest hit committed into `r`. `hitIn(chunk, ray, t)` is nearestHit
+/// or nearestEyeHit.
+template <int N, class HitIn>
 PAPRSEK_SIMD_INLINE void nearestInColumns(const SphereColumns& s, int pi, LeafSlots prims,
                                           RayPacket<N>& r, vmask<N> lanes, TraceCounters& c,
-                                          Nearest&& nearest) {
+                                          HitIn&& hitIn) {
   const uint32_t end = prims.first + prims.count;
   const PacketLanes<N> rays(r);
   for (unsigned bits = laneBits<N>(lanes); bits != 0; bits &= bits - 1) {
     const int lane = std::countr_zero(bits);
     LaneRay ray = rays[lane];
     int64_t slot = -1;
+    float nearest = 0;
     for (uint32_t at = prims.first; at < end; at += SphereColumns::kWidth) {
       float t = 0;
-      const int k = nearest(ColumnChunk(s, at, end - at), ray, t);
-      if (k >= 0) ray.tMax = t, slot = int64_t(at) + k;
+      const int k = hitIn(ColumnChunk(s, at, end - at), ray, t);
+      if (k >= 0) nearest = t, ray.tMax = t, slot = int64_t(at) + k;
     }
     c.intersectionTests += prims.count;
     if (slot < 0) continue;
     // Blended in rather than stored lane by lane: the vectors stay in registers.
     const vmask<N> only = vfloat<N>([](int k) { return float(k); }) == float(lane);
-    commit(r, only, primitiveId(pi, false, size_t(slot)), vfloat<N>(ray.tMax), vfloat<N>(0.0f),
+    commit(r, only, primitiveId(pi, false, size_t(slot)), vfloat<N>(nearest), vfloat<N>(0.0f),
            vfloat<N>(0.0f));
   }
 }
@@ -205,10 +159,9 @@ PAPRSEK_SIMD_INLINE vmask<N> blockedInColumns(const SphereColumns& s, int pi, Le
   for (unsigned bits = laneBits<N>(lanes); bits != 0; bits &= bits - 1) {
     const int lane = std::countr_zero(bits);
     const LaneRay ray = rays[lane];
-    const float a = dot(ray.d, ray.d);
     for (uint32_t at = prims.first; at < end; at += SphereColumns::kWidth) {
       c.intersectionTests += std::min<uint32_t>(end - at, SphereColumns::kWidth);
-      const int k = firstCrossed(ColumnChunk(s, at, end - at), ray, a);
+      const int k = firstCrossed(ColumnChunk(s, at, end - at), ray);
       if (k < 0) continue;
       blocked[lane] = true;
       if (blocker) *blocker = primitiveId(pi, false, at + uint32_t(k));

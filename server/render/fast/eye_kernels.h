@@ -14,21 +14,28 @@ namespace paprsek::fast {
 /// disc is worked out as r^2 - l.l through the closest approach l = p - B D
 /// (as detail::sphereRoots does): B^2 - C, the difference of two large
 /// numbers for a distant sphere, moves its hits by more than kRayEpsilon.
-template <int N>
-PAPRSEK_SIMD_INLINE vmask<N> eyeSphereHits(const RayPacket<N>& r, const EyeSphere& s,
-                                           vfloat<N>& t) {
-  const vfloat<N> b = r.dx * s.p.x + r.dy * s.p.y + r.dz * s.p.z;
-  const vfloat<N> lx = s.p.x - r.dx * b, ly = s.p.y - r.dy * b, lz = s.p.z - r.dz * b;
-  const vfloat<N> disc = s.r2 - (lx * lx + ly * ly + lz * lz);
-  const vmask<N> hit = disc >= 0;
+template <class R, class S, class V = RayVector<R>>
+PAPRSEK_SIMD_INLINE typename V::mask_type eyeSphereHitsOf(const R& r, const S& px, const S& py,
+                                                          const S& pz, const S& c, const S& r2,
+                                                          V& t) {
+  const V b = r.dx * px + r.dy * py + r.dz * pz;
+  const V lx = px - r.dx * b, ly = py - r.dy * b, lz = pz - r.dz * b;
+  const V disc = r2 - (lx * lx + ly * ly + lz * lz);
+  const typename V::mask_type hit = disc >= 0;
   if (stdx::none_of(hit)) return hit;
-  const vfloat<N> sq = stdx::sqrt(vmax(disc, vfloat<N>(0.0f)));
-  vfloat<N> q = b + sq;
+  const V sq = stdx::sqrt(vmax(disc, V(0.0f)));
+  V q = b + sq;
   where(b < 0, q) = b - sq;
-  vfloat<N> t0 = q, t1 = s.c / q;
+  V t0 = q, t1 = c / q;
   where(disc == 0, t1) = b;
   where(disc == 0, t0) = b;
   return nearestRoot(r, hit, t0, t1, t);
+}
+
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> eyeSphereHits(const RayPacket<N>& r, const EyeSphere& s,
+                                           vfloat<N>& t) {
+  return eyeSphereHitsOf(r, s.p.x, s.p.y, s.p.z, s.c, s.r2, t);
 }
 
 /// A plane at signed distance `side` = (point - eye).n from the eye: per

@@ -3,20 +3,29 @@
 // "4 rays against one object"), with the same formulas as the scalar ones.
 
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "render/fast/kernels.h"
 #include "render/fast/ray_packet.h"
 
 namespace paprsek::fast {
 
+// The sphere kernels are written once over the ray's and the sphere's
+// types: a packet (R = RayPacket<N>) against one sphere (floats), or one
+// ray with its values on every lane against spheres side by side, one per
+// lane (column_kernels.h). V is the vector type of the ray's values.
+template <class R>
+using RayVector = std::remove_cvref_t<decltype(std::declval<R>().ox)>;
+
 /// Of a sphere's two roots per lane, the nearer one in (tMin, tMax) into
 /// `t`; returns the lanes of `hit` that have one.
-template <int N>
-PAPRSEK_SIMD_INLINE vmask<N> nearestRoot(const RayPacket<N>& r, vmask<N> hit, vfloat<N> t0,
-                                         vfloat<N> t1, vfloat<N>& t) {
-  const vfloat<N> lo = vmin(t0, t1), hi = vmax(t0, t1);
-  const vmask<N> nearOk = lo > r.tMin && lo < r.tMax;
-  const vmask<N> farOk = hi > r.tMin && hi < r.tMax;
+template <class R, class V>
+PAPRSEK_SIMD_INLINE typename V::mask_type nearestRoot(const R& r, typename V::mask_type hit, V t0,
+                                                      V t1, V& t) {
+  const V lo = vmin(t0, t1), hi = vmax(t0, t1);
+  const typename V::mask_type nearOk = lo > r.tMin && lo < r.tMax;
+  const typename V::mask_type farOk = hi > r.tMin && hi < r.tMax;
   t = hi;
   where(nearOk, t) = lo;
   return hit && (nearOk || farOk);
@@ -24,26 +33,32 @@ PAPRSEK_SIMD_INLINE vmask<N> nearestRoot(const RayPacket<N>& r, vmask<N> hit, vf
 
 /// Nearest sphere root per lane in (tMin, tMax); returns the lanes that hit.
 /// `radius2`: the radius squared.
-template <int N>
-PAPRSEK_SIMD_INLINE vmask<N> sphereHits(const RayPacket<N>& r, Vec3 center, float radius2,
-                                        vfloat<N>& t) {
-  const vfloat<N> ocx = r.ox - center.x, ocy = r.oy - center.y, ocz = r.oz - center.z;
-  const vfloat<N> a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
-  const vfloat<N> b = ocx * r.dx + ocy * r.dy + ocz * r.dz;
-  const vfloat<N> s = b / a;
-  const vfloat<N> lx = ocx - r.dx * s, ly = ocy - r.dy * s, lz = ocz - r.dz * s;
-  const vfloat<N> disc = a * (radius2 - (lx * lx + ly * ly + lz * lz));
-  vmask<N> hit = disc >= 0;
+template <class R, class S, class V = RayVector<R>>
+PAPRSEK_SIMD_INLINE typename V::mask_type sphereHitsOf(const R& r, const S& cx, const S& cy,
+                                                       const S& cz, const S& radius2, V& t) {
+  const V ocx = r.ox - cx, ocy = r.oy - cy, ocz = r.oz - cz;
+  const V a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
+  const V b = ocx * r.dx + ocy * r.dy + ocz * r.dz;
+  const V s = b / a;
+  const V lx = ocx - r.dx * s, ly = ocy - r.dy * s, lz = ocz - r.dz * s;
+  const V disc = a * (radius2 - (lx * lx + ly * ly + lz * lz));
+  typename V::mask_type hit = disc >= 0;
   if (stdx::none_of(hit)) return hit;
   // detail::quadraticRoots, lane-wise (a zero discriminant gives -b / a twice).
-  const vfloat<N> c = ocx * ocx + ocy * ocy + ocz * ocz - radius2;
-  const vfloat<N> sq = stdx::sqrt(vmax(disc, vfloat<N>(0.0f)));
-  vfloat<N> q = sq - b;
+  const V c = ocx * ocx + ocy * ocy + ocz * ocz - radius2;
+  const V sq = stdx::sqrt(vmax(disc, V(0.0f)));
+  V q = sq - b;
   where(b > 0, q) = -(b + sq);
-  vfloat<N> t0 = q / a, t1 = c / q;
+  V t0 = q / a, t1 = c / q;
   where(disc == 0, t0) = -b / a;
   where(disc == 0, t1) = t0;
   return nearestRoot(r, hit, t0, t1, t);
+}
+
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> sphereHits(const RayPacket<N>& r, Vec3 center, float radius2,
+                                        vfloat<N>& t) {
+  return sphereHitsOf(r, center.x, center.y, center.z, radius2, t);
 }
 
 /// The lanes whose segment (tMin, tMax) crosses the sphere's surface: the
@@ -52,23 +67,30 @@ PAPRSEK_SIMD_INLINE vmask<N> sphereHits(const RayPacket<N>& r, Vec3 center, floa
 /// - center|^2 - radius2 has a root between the segment's ends when its
 /// sign differs there, or, both ends outside, when the closest approach
 /// lies between them and within the radius.
-template <int N>
-PAPRSEK_SIMD_INLINE vmask<N> sphereCrossed(const RayPacket<N>& r, Vec3 center, float radius2) {
-  const vfloat<N> ocx = r.ox - center.x, ocy = r.oy - center.y, ocz = r.oz - center.z;
-  const vfloat<N> a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
-  const vfloat<N> b = ocx * r.dx + ocy * r.dy + ocz * r.dz;
-  const vfloat<N> s = b / a;  // the closest approach is at t = -s
-  const vfloat<N> lx = ocx - r.dx * s, ly = ocy - r.dy * s, lz = ocz - r.dz * s;
-  const vmask<N> near = lx * lx + ly * ly + lz * lz <= radius2;  // sphereHits's disc >= 0
+template <class R, class S, class V = RayVector<R>>
+PAPRSEK_SIMD_INLINE typename V::mask_type sphereCrossedOf(const R& r, const S& cx, const S& cy,
+                                                          const S& cz, const S& radius2) {
+  const V ocx = r.ox - cx, ocy = r.oy - cy, ocz = r.oz - cz;
+  const V a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
+  const V b = ocx * r.dx + ocy * r.dy + ocz * r.dz;
+  const V s = b / a;  // the closest approach is at t = -s
+  const V lx = ocx - r.dx * s, ly = ocy - r.dy * s, lz = ocz - r.dz * s;
+  const typename V::mask_type near = lx * lx + ly * ly + lz * lz <= radius2;  // disc >= 0
   if (stdx::none_of(near)) return near;
-  auto outside = [&](const vfloat<N>& t) PAPRSEK_SIMD_INLINE_LAMBDA {
-    const vfloat<N> qx = ocx + r.dx * t, qy = ocy + r.dy * t, qz = ocz + r.dz * t;
+  auto outside = [&](const V& t) PAPRSEK_SIMD_INLINE_LAMBDA {
+    const V qx = ocx + r.dx * t, qy = ocy + r.dy * t, qz = ocz + r.dz * t;
     return qx * qx + qy * qy + qz * qz > radius2;
   };
-  const vmask<N> first = outside(r.tMin);
-  const vmask<N> last = outside(r.tMax) || r.tMax == std::numeric_limits<float>::infinity();
-  const vfloat<N> closest = -s;
+  const typename V::mask_type first = outside(r.tMin);
+  const typename V::mask_type last =
+      outside(r.tMax) || r.tMax == std::numeric_limits<float>::infinity();
+  const V closest = -s;
   return near && ((first != last) || (first && last && closest > r.tMin && closest < r.tMax));
+}
+
+template <int N>
+PAPRSEK_SIMD_INLINE vmask<N> sphereCrossed(const RayPacket<N>& r, Vec3 center, float radius2) {
+  return sphereCrossedOf(r, center.x, center.y, center.z, radius2);
 }
 
 template <int N>
