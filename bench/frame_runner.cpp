@@ -35,40 +35,50 @@ RenderSettings baseSettings(const FrameCase& c) {
   return s;
 }
 
-std::vector<FrameResult> measureVariants(Context& ctx, const FrameCase& c,
-                                         const std::vector<Variant>& variants) {
-  ThreadPool& pool = ctx.pool(c.threads);
-  std::vector<std::unique_ptr<Lane>> lanes;
-  for (const Variant& v : variants) {
-    FrameRequest request{c.camera, baseSettings(c), 0};
-    if (v.tweak) v.tweak(request.settings);
-    if (auto error = request.settings.validate())
-      throw std::runtime_error("variant '" + v.label + "': " + *error);
-    lanes.push_back(std::make_unique<Lane>(Lane{Renderer(c.scene), request, {}, {}, {}}));
-    lanes.back()->result.variant = v.label;
-  }
-  double round = 0;  // one frame of every variant
-  for (auto& lane : lanes) {
-    auto start = Clock::now();
-    lane->result.stats = renderOnce(*lane, pool);
-    lane->result.firstMs = msSince(start);
-    round += lane->result.firstMs;
-  }
-  int frames = std::clamp(int(ctx.options().caseBudgetSeconds * 1000 / std::max(round, 1e-3)), 1,
-                          ctx.options().frames);
-  for (int f = 0; f < frames; ++f)
-    for (auto& lane : lanes) {
-      auto start = Clock::now();
-      lane->result.stats = renderOnce(*lane, pool);
-      lane->ms.push_back(msSince(start));
+std::vector<std::vector<FrameResult>> measureInTurn(Context& ctx,
+                                                    const std::vector<FrameCase>& cases,
+                                                    const std::vector<Variant>& variants) {
+  std::vector<std::unique_ptr<Lane>> lanes;  // case by case, variant by variant
+  std::vector<ThreadPool*> pools;
+  for (const FrameCase& c : cases)
+    for (const Variant& v : variants) {
+      FrameRequest request{c.camera, baseSettings(c), 0};
+      if (v.tweak) v.tweak(request.settings);
+      if (auto error = request.settings.validate())
+        throw std::runtime_error("variant '" + v.label + "': " + *error);
+      lanes.push_back(std::make_unique<Lane>(Lane{Renderer(c.scene), request, {}, {}, {}}));
+      lanes.back()->result.variant = v.label;
+      pools.push_back(&ctx.pool(c.threads));
     }
-  std::vector<FrameResult> results;
-  for (auto& lane : lanes) {
-    lane->result.frames = frames;
-    lane->result.medianMs = median(lane->ms);
-    results.push_back(lane->result);
+  double round = 0;  // one frame of every lane
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    auto start = Clock::now();
+    lanes[i]->result.stats = renderOnce(*lanes[i], *pools[i]);
+    lanes[i]->result.firstMs = msSince(start);
+    round += lanes[i]->result.firstMs;
+  }
+  const int frames = std::clamp(
+      int(ctx.options().caseBudgetSeconds * 1000 * double(cases.size()) / std::max(round, 1e-3)), 1,
+      ctx.options().frames);
+  for (int f = 0; f < frames; ++f)
+    for (size_t i = 0; i < lanes.size(); ++i) {
+      auto start = Clock::now();
+      lanes[i]->result.stats = renderOnce(*lanes[i], *pools[i]);
+      lanes[i]->ms.push_back(msSince(start));
+    }
+  std::vector<std::vector<FrameResult>> results(cases.size());
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    Lane& lane = *lanes[i];
+    lane.result.frames = frames;
+    lane.result.medianMs = median(lane.ms);
+    results[i / variants.size()].push_back(lane.result);
   }
   return results;
+}
+
+std::vector<FrameResult> measureVariants(Context& ctx, const FrameCase& c,
+                                         const std::vector<Variant>& variants) {
+  return measureInTurn(ctx, {c}, variants).front();
 }
 
 double mraysPerSecond(uint64_t rays, double ms) { return ms > 0 ? double(rays) / ms / 1000 : 0; }
@@ -128,6 +138,29 @@ std::vector<Variant> chosenVariants(const BenchOptions& o, const std::vector<Var
   return chosen;
 }
 
+namespace {
+
+void addRows(Context& ctx, const std::string& section, Table& table, const FrameCase& c,
+             const std::vector<FrameResult>& results) {
+  for (const FrameResult& r : results) {
+    table.addRow(caseCells(c, r));
+    ctx.report().add(section, frameRecord(c, r));
+  }
+}
+
+}  // namespace
+
+std::vector<std::vector<FrameResult>> runCasesInTurn(Context& ctx, const std::string& section,
+                                                     Table& table,
+                                                     const std::vector<FrameCase>& cases,
+                                                     const std::vector<Variant>& offered) {
+  std::cout << section << ": " << cases.size() << " cases in turn..." << std::endl;
+  std::vector<std::vector<FrameResult>> all =
+      measureInTurn(ctx, cases, chosenVariants(ctx.options(), offered));
+  for (size_t i = 0; i < cases.size(); ++i) addRows(ctx, section, table, cases[i], all[i]);
+  return all;
+}
+
 std::vector<std::vector<FrameResult>> runCases(Context& ctx, const std::string& section,
                                                Table& table, const std::vector<FrameCase>& cases,
                                                const std::vector<Variant>& offered) {
@@ -137,10 +170,7 @@ std::vector<std::vector<FrameResult>> runCases(Context& ctx, const std::string& 
     std::cout << section << ": " << c.label << " " << sizeText(c.size) << ", " << c.threads
               << " thread(s)..." << std::endl;
     all.push_back(measureVariants(ctx, c, variants));
-    for (const FrameResult& r : all.back()) {
-      table.addRow(caseCells(c, r));
-      ctx.report().add(section, frameRecord(c, r));
-    }
+    addRows(ctx, section, table, c, all.back());
   }
   return all;
 }

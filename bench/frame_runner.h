@@ -48,6 +48,14 @@ RenderSettings baseSettings(const FrameCase& c);
 std::vector<FrameResult> measureVariants(Context& ctx, const FrameCase& c,
                                          const std::vector<Variant>& variants);
 
+/// measureVariants over several cases at once: the rounds take one frame
+/// of every variant of every case, so that a change of the machine's speed
+/// during the run falls on all of them alike (their ratios are the point).
+/// The frame budget is the cases' together. Results by case, then variant.
+std::vector<std::vector<FrameResult>> measureInTurn(Context& ctx,
+                                                    const std::vector<FrameCase>& cases,
+                                                    const std::vector<Variant>& variants);
+
 /// The variants --variants names, and the first one, the base of the comparison.
 std::vector<Variant> chosenVariants(const BenchOptions& o, const std::vector<Variant>& variants);
 
@@ -65,5 +73,11 @@ Json frameRecord(const FrameCase& c, const FrameResult& r);
 std::vector<std::vector<FrameResult>> runCases(Context& ctx, const std::string& section,
                                                Table& table, const std::vector<FrameCase>& cases,
                                                const std::vector<Variant>& variants);
+
+/// runCases measuring the cases in turn (measureInTurn).
+std::vector<std::vector<FrameResult>> runCasesInTurn(Context& ctx, const std::string& section,
+                                                     Table& table,
+                                                     const std::vector<FrameCase>& cases,
+                                                     const std::vector<Variant>& variants);
 
 }  // namespace paprsek::bench

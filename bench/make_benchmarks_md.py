@@ -330,7 +330,9 @@ def objects_section(report, plots):
     out = ["## Object count\n\n",
            "Spheres on a jittered lattice filling a fixed box, radius shrinking as N^(-1/3), fixed "
            "camera, 640x480. Build time is apart from the frame time (the renderer's first frame "
-           "includes it). Target: from 1k to 1M spheres the frame time grows at most 4x.\n\n"]
+           "includes it). The renderer's frames of every count are taken in turn, one of each a "
+           "round, so that the machine's changes of speed fall on all counts alike. Target: from "
+           "1k to 1M spheres the frame time grows at most 4x.\n\n"]
     if direct:
         first = direct[0]["primary"]["median_ms"] + direct[0]["shadow"]["median_ms"]
         rows = []

@@ -90,6 +90,10 @@ void runObjectsSection(Context& ctx) {
                {"spheres", "build ms", "build ms/Mprim", "primary Mr/s", "shadow Mr/s",
                 "trace ms (prim+shadow)", "vs fewest"});
   Table frames("objects: Renderer::render (first frame includes the build)", caseColumns());
+  // The renderer's frames of every count are measured in turn once the
+  // rays are done, so that the machine's changes of speed fall on all
+  // counts alike: their ratio is the figure.
+  std::vector<FrameCase> cases;
   bool renderer = true;
   double firstTraceMs = 0;
   for (size_t count : o.objectCounts) {
@@ -98,17 +102,20 @@ void runObjectsSection(Context& ctx) {
     CountResult r = traceDirect(ctx, count, *scene, firstTraceMs, direct);
     if (firstTraceMs == 0) firstTraceMs = r.traceMs;
     if (!renderer) continue;
-    FrameCase c{
-        std::to_string(count) + " spheres",   scene, latticeCamera(), kSize, ctx.maxThreads(),
-        {{"type", "frame"}, {"count", count}}};
-    auto results = runCases(ctx, kSection, frames, {c}, objectVariants());
-    // A frame slower than the whole case budget: larger counts would only be slower.
-    if (results[0][0].firstMs > o.caseBudgetSeconds * 1000) {
+    cases.push_back({std::to_string(count) + " spheres",
+                     scene,
+                     latticeCamera(),
+                     kSize,
+                     ctx.maxThreads(),
+                     {{"type", "frame"}, {"count", count}}});
+    // Rays slower than the whole case budget: larger counts would only be slower.
+    if (r.traceMs > o.caseBudgetSeconds * 1000) {
       renderer = false;
       ctx.report().note(kSection, "renderer frames stopped after " + std::to_string(count) +
-                                      " spheres: one frame took longer than the case budget");
+                                      " spheres: its rays took longer than the case budget");
     }
   }
+  runCasesInTurn(ctx, kSection, frames, cases, objectVariants());
   direct.print(std::cout);
   frames.print(std::cout);
 }
