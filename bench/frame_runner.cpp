@@ -11,6 +11,7 @@ namespace paprsek::bench {
 namespace {
 
 struct Lane {
+  ThreadPool& pool;  // the case's
   Renderer renderer;
   FrameRequest request;
   FrameBuffers buffers;
@@ -20,8 +21,8 @@ struct Lane {
 
 std::string sizeText(Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
-FrameStats renderOnce(Lane& lane, ThreadPool& pool) {
-  FrameStats stats = lane.renderer.render(lane.request, lane.buffers, pool);
+FrameStats renderOnce(Lane& lane) {
+  FrameStats stats = lane.renderer.render(lane.request, lane.buffers, lane.pool);
   if (stats.cancelled) throw std::runtime_error("frame cancelled unexpectedly");
   return stats;
 }
@@ -39,32 +40,31 @@ std::vector<std::vector<FrameResult>> measureInTurn(Context& ctx,
                                                     const std::vector<FrameCase>& cases,
                                                     const std::vector<Variant>& variants) {
   std::vector<std::unique_ptr<Lane>> lanes;  // case by case, variant by variant
-  std::vector<ThreadPool*> pools;
   for (const FrameCase& c : cases)
     for (const Variant& v : variants) {
       FrameRequest request{c.camera, baseSettings(c), 0};
       if (v.tweak) v.tweak(request.settings);
       if (auto error = request.settings.validate())
         throw std::runtime_error("variant '" + v.label + "': " + *error);
-      lanes.push_back(std::make_unique<Lane>(Lane{Renderer(c.scene), request, {}, {}, {}}));
+      lanes.push_back(std::make_unique<Lane>(
+          Lane{ctx.pool(c.threads), Renderer(c.scene), request, {}, {}, {}}));
       lanes.back()->result.variant = v.label;
-      pools.push_back(&ctx.pool(c.threads));
     }
   double round = 0;  // one frame of every lane
-  for (size_t i = 0; i < lanes.size(); ++i) {
+  for (auto& lane : lanes) {
     auto start = Clock::now();
-    lanes[i]->result.stats = renderOnce(*lanes[i], *pools[i]);
-    lanes[i]->result.firstMs = msSince(start);
-    round += lanes[i]->result.firstMs;
+    lane->result.stats = renderOnce(*lane);
+    lane->result.firstMs = msSince(start);
+    round += lane->result.firstMs;
   }
   const int frames = std::clamp(
       int(ctx.options().caseBudgetSeconds * 1000 * double(cases.size()) / std::max(round, 1e-3)), 1,
       ctx.options().frames);
   for (int f = 0; f < frames; ++f)
-    for (size_t i = 0; i < lanes.size(); ++i) {
+    for (auto& lane : lanes) {
       auto start = Clock::now();
-      lanes[i]->result.stats = renderOnce(*lanes[i], *pools[i]);
-      lanes[i]->ms.push_back(msSince(start));
+      lane->result.stats = renderOnce(*lane);
+      lane->ms.push_back(msSince(start));
     }
   std::vector<std::vector<FrameResult>> results(cases.size());
   for (size_t i = 0; i < lanes.size(); ++i) {
