@@ -18,4 +18,13 @@ if(PAPRSEK_NATIVE)
     # assignment (where(mask, v) = x) on AVX-512 registers: stay on AVX2.
     target_compile_options(paprsek_options INTERFACE -mno-avx512f)
   endif()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # On AVX-512, g++ 12's inliner takes libstdc++'s simd blends of a mask
+    # known at the call (__builtin_constant_p on the mask's bits, read
+    # through the argument's memory) for unreachable, and drops whole
+    # functions (the wide packet walk's tests: an empty body, an endless
+    # loop). Not letting its summaries follow arguments through memory
+    # keeps them.
+    target_compile_options(paprsek_options INTERFACE --param=ipa-max-aa-steps=0)
+  endif()
 endif()
