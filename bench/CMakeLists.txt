@@ -13,6 +13,9 @@ add_executable(paprsek-bench
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 target_include_directories(paprsek-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paprsek-bench PRIVATE paprsek_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+# As the server's programs (server/CMakeLists.txt): a false -Wnull-dereference
+# of g++ 12 inside CLI11.
+set_property(SOURCE cli.cpp APPEND PROPERTY COMPILE_OPTIONS -Wno-null-dereference)
 target_compile_definitions(paprsek-bench PRIVATE PAPRSEK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 if(embree_FOUND)

@@ -66,3 +66,6 @@ add_executable(paprsek-client
   main.cpp)
 target_link_libraries(paprsek-client PRIVATE paprsek_client_logic paprsek_client_view
   PkgConfig::GLFW3 OpenGL::OpenGL CLI11::CLI11)
+# As the server's programs (server/CMakeLists.txt): a false -Wnull-dereference
+# of g++ 12 inside CLI11.
+set_property(SOURCE app/options.cpp APPEND PROPERTY COMPILE_OPTIONS -Wno-null-dereference)

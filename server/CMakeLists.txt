@@ -119,4 +119,10 @@ target_link_libraries(paprsek-probe PRIVATE paprsek_probe CLI11::CLI11)
 # A time-bounded soak: many probe clients against one server (run by hand).
 add_executable(paprsek-soak apps/soak_main.cpp)
 target_link_libraries(paprsek-soak PRIVATE paprsek_probe CLI11::CLI11)
+
+# g++ 12 (with --param=ipa-max-aa-steps=0, cmake/Warnings.cmake) reports
+# -Wnull-dereference inside CLI11's option results once they are inlined
+# (libstdc++'s growth of a vector of strings); CLI11's code is not ours.
+set_property(SOURCE apps/render_main.cpp apps/texgen_main.cpp apps/server_main.cpp
+  apps/probe_main.cpp apps/soak_main.cpp APPEND PROPERTY COMPILE_OPTIONS -Wno-null-dereference)
 # --- server and probe (end)
