@@ -20,8 +20,10 @@ endfunction()
 
 paprsek_render_area(paprsek_math DIRS math)
 paprsek_render_area(paprsek_accel DIRS accel PUBLIC paprsek_math)
+# The checker's formula is the grid's (common/grid/checker.h), shared with
+# the receivers that draw it.
 paprsek_render_area(paprsek_texture DIRS texture
-  PUBLIC paprsek_math PRIVATE PNG::PNG libjpeg-turbo::turbojpeg)
+  PUBLIC paprsek_math PRIVATE paprsek_grid PNG::PNG libjpeg-turbo::turbojpeg)
 paprsek_render_area(paprsek_geometry DIRS geometry
   PUBLIC paprsek_math Boost::headers PRIVATE tinyobjloader::tinyobjloader)
 paprsek_render_area(paprsek_scene DIRS scene

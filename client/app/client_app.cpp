@@ -151,9 +151,11 @@ void ClientApp::onTexture(const event::TextureArrived& t) {
   if (recorder_) recorder_->write(t);
   gridView_->keepTextures(t.sceneIndex, t.textureCount);
   gridView_->setTexture(t.sceneIndex, t.textureId, *t.bitmap);
+  const grid::TextureBitmap& b = *t.bitmap;
   printEvent("texture scene=" + std::to_string(t.sceneIndex) +
-             " id=" + std::to_string(t.textureId) + " size=" + std::to_string(t.bitmap->width) +
-             "x" + std::to_string(t.bitmap->height));
+             " id=" + std::to_string(t.textureId) +
+             (b.checker ? std::string(" checker")
+                        : " size=" + std::to_string(b.width) + "x" + std::to_string(b.height)));
 }
 
 void ClientApp::showGridFacts(const ReceivedFrame& frame) {

@@ -60,7 +60,8 @@ bool StreamBuffer::write(std::span<const uint8_t> bytes) {
 GridCellPass::GridCellPass()
     : interpolated_(compile(shaders::interpolatedCells())),
       corner_(compile(shaders::cornerCells())),
-      textured_(compile(shaders::texturedCells())) {
+      bitmap_(compile(shaders::bitmapCells())),
+      checker_(compile(shaders::checkerCells())) {
   glGenVertexArrays(1, &vertexArray_);
   writeQuadIndices();
   cellTexture_ = bufferTexture(cells_, GL_RGBA32UI);
@@ -155,18 +156,34 @@ void GridCellPass::drawUntextured(const GridDrawList& list, int width, int heigh
 
 void GridCellPass::drawTextured(const GridDrawList& list, int width, int height,
                                 const GridTextures& textures, uint16_t scene) {
-  use(textured_, width, height);
-  glUniform1i(textured_.uniform("textured"), kSamplesUnit);
-  glUniform1i(textured_.uniform("bitmap"), kImageUnit);
   bindTexture(kSamplesUnit, GL_TEXTURE_BUFFER, texturedTexture_);
+  const GlProgram* inUse = nullptr;
   for (const TextureGroup& g : list.groups) {
     const GridTexture* t = textures.find(scene, g.texture);
     if (!t) continue;  // present() rejects such frames; never drawn
-    bindTexture(kImageUnit, GL_TEXTURE_2D, t->texture);
-    glUniform1f(textured_.uniform("period"), t->period);
-    glUniform1i(textured_.uniform("repeatWrap"), t->repeat);
+    inUse = useTexture(*t, inUse, width, height);
     drawRun(g.run);
   }
+}
+
+const GlProgram* GridCellPass::useTexture(const GridTexture& t, const GlProgram* inUse, int width,
+                                          int height) {
+  const GlProgram& p = t.checker ? checker_ : bitmap_;
+  if (inUse != &p) {
+    use(p, width, height);
+    glUniform1i(p.uniform("textured"), kSamplesUnit);
+    if (!t.checker) glUniform1i(p.uniform("bitmap"), kImageUnit);
+  }
+  if (const auto& c = t.checker) {
+    glUniform3f(p.uniform("evenColor"), c->even.r, c->even.g, c->even.b);
+    glUniform3f(p.uniform("oddColor"), c->odd.r, c->odd.g, c->odd.b);
+    glUniform1f(p.uniform("checks"), c->checks);
+  } else {
+    bindTexture(kImageUnit, GL_TEXTURE_2D, t.texture);
+    glUniform1f(p.uniform("period"), t.period);
+    glUniform1i(p.uniform("repeatWrap"), t.repeat);
+  }
+  return &p;
 }
 
 }  // namespace paprsek::client

@@ -69,8 +69,11 @@ class GridCellPass {
   void drawUntextured(const GridDrawList& list, int width, int height);
   void drawTextured(const GridDrawList& list, int width, int height, const GridTextures& textures,
                     uint16_t scene);
+  /// Puts the program for texture `t` in use (unless it is `inUse`) with
+  /// the texture's uniforms set, and returns it.
+  const GlProgram* useTexture(const GridTexture& t, const GlProgram* inUse, int width, int height);
 
-  GlProgram interpolated_, corner_, textured_;
+  GlProgram interpolated_, corner_, bitmap_, checker_;
   GLuint vertexArray_ = 0;
   StreamBuffer quadIndices_{GL_ELEMENT_ARRAY_BUFFER};  // kQuadsPerDraw quads
   StreamBuffer cells_{GL_TEXTURE_BUFFER}, colors_{GL_TEXTURE_BUFFER},

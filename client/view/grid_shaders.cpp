@@ -103,22 +103,42 @@ void main() {
   fy = f.y;
 })";
 
-// The bitmap is uploaded bottom row first with GL_LINEAR and no mipmaps, so
-// the sampler's (u, v) is the rule's: v up, texel centres at half integers.
-constexpr const char* kTexturedFragment = R"(
+// What a textured cell's fragment reads: its perspective-correct (u, v)
+// and the lit colour of a texel.
+constexpr const char* kTexturedFragmentCommon = R"(
 noperspective in vec3 uvRowsP, uvRowsQ;
 noperspective in vec3 modulateP, modulateQ, addP, addQ;
 noperspective in float fy;
+vec2 textureCoordinates() {
+  vec3 uvq = uvRowsP + fy * uvRowsQ;
+  return uvq.xy / uvq.z;
+}
+vec4 lit(vec3 texel) { return stored(texel * (modulateP + fy * modulateQ) + addP + fy * addQ); }
+)";
+
+// The bitmap is uploaded bottom row first with GL_LINEAR and no mipmaps, so
+// the sampler's (u, v) is the rule's: v up, texel centres at half integers.
+constexpr const char* kBitmapFragment = R"(
 uniform sampler2D bitmap;
 uniform float period;    // texture-space units the bitmap spans
 uniform bool repeatWrap;
 void main() {
-  vec3 uvq = uvRowsP + fy * uvRowsQ;
-  vec2 uv = uvq.xy / uvq.z / period;
+  vec2 uv = textureCoordinates() / period;
   // Into [0, 1) first, as the CPU does: large coordinates keep their precision.
   if (repeatWrap) uv = uv - floor(uv);
-  vec3 texel = textureLod(bitmap, uv, 0.0).rgb;
-  color = stored(texel * (modulateP + fy * modulateQ) + addP + fy * addQ);
+  color = lit(textureLod(bitmap, uv, 0.0).rgb);
+})";
+
+// common/grid/checker.h's formula, operation for operation: the parity of
+// an integral float c is c - 2 floor(c / 2), exactly; the check is odd
+// where the parities of u's and v's differ (a NaN never compares equal to 1).
+constexpr const char* kCheckerFragment = R"(
+uniform vec3 evenColor, oddColor;
+uniform float checks;
+void main() {
+  vec2 c = floor(textureCoordinates() * checks);
+  vec2 parity = c - 2.0 * floor(c * 0.5);
+  color = lit(abs(parity.x - parity.y) == 1.0 ? oddColor : evenColor);
 })";
 
 constexpr const char* kOutlineVertex = R"(#version 330 core
@@ -138,9 +158,12 @@ flat in vec3 rgb;
 out vec4 color;
 void main() { color = vec4(rgb, 1.0); })";
 
-ProgramSource cellProgram(const char* vertexBody, const char* fragmentBody) {
-  return {std::string(kCellVertexCommon) + vertexBody,
-          std::string(kCellFragmentCommon) + fragmentBody};
+ProgramSource cellProgram(const std::string& vertexBody, const std::string& fragmentBody) {
+  return {kCellVertexCommon + vertexBody, kCellFragmentCommon + fragmentBody};
+}
+
+ProgramSource texturedProgram(const char* fragmentBody) {
+  return cellProgram(kTexturedVertex, kTexturedFragmentCommon + std::string(fragmentBody));
 }
 
 }  // namespace
@@ -149,7 +172,8 @@ ProgramSource interpolatedCells() {
   return cellProgram(kInterpolatedVertex, kInterpolatedFragment);
 }
 ProgramSource cornerCells() { return cellProgram(kCornerVertex, kCornerFragment); }
-ProgramSource texturedCells() { return cellProgram(kTexturedVertex, kTexturedFragment); }
+ProgramSource bitmapCells() { return texturedProgram(kBitmapFragment); }
+ProgramSource checkerCells() { return texturedProgram(kCheckerFragment); }
 ProgramSource outlines() { return {kOutlineVertex, kOutlineFragment}; }
 
 }  // namespace paprsek::client::shaders

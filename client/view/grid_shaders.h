@@ -16,7 +16,8 @@ struct ProgramSource {
 
 ProgramSource interpolatedCells();
 ProgramSource cornerCells();
-ProgramSource texturedCells();  // of one texture
+ProgramSource bitmapCells();   // of one bitmap texture
+ProgramSource checkerCells();  // of one checker
 /// The grid overlay's rectangles, in displayed-frame pixels.
 ProgramSource outlines();
 

@@ -23,6 +23,12 @@ GridTextures::~GridTextures() {
 
 void GridTextures::upload(uint16_t scene, int32_t id, const grid::TextureBitmap& bitmap) {
   GridTexture& t = textures_[{scene, id}];
+  t.checker = bitmap.checker;
+  if (t.checker) {
+    glDeleteTextures(1, &t.texture);  // 0, nothing before, is ignored
+    t.texture = 0;
+    return;
+  }
   if (!t.texture) glGenTextures(1, &t.texture);
   t.repeat = bitmap.repeat;
   t.period = bitmap.period;

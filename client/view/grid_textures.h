@@ -1,12 +1,14 @@
 #pragma once
-// The scenes' textures on the GPU for grid mode: one GL texture per scene
-// and texture id, the bitmap uploaded bottom row first (v up), GL_LINEAR
-// without mipmaps and the bitmap's wrap, as the reconstruction rule samples.
+// The scenes' textures on the GPU for grid mode, per scene and texture id:
+// a bitmap as a GL texture, uploaded bottom row first (v up), GL_LINEAR
+// without mipmaps and the bitmap's wrap, as the reconstruction rule
+// samples; a checker as its pattern, which its shader evaluates.
 
 #include <epoxy/gl.h>
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "grid/texture_bitmap.h"
@@ -14,9 +16,10 @@
 namespace paprsek::client {
 
 struct GridTexture {
-  GLuint texture = 0;
+  GLuint texture = 0;  // a bitmap's; 0 for a checker
   bool repeat = true;
   float period = 1;  // texture-space units the bitmap spans
+  std::optional<grid::CheckerPattern> checker;
 };
 
 class GridTextures {
@@ -26,7 +29,7 @@ class GridTextures {
   GridTextures(const GridTextures&) = delete;
   GridTextures& operator=(const GridTextures&) = delete;
 
-  /// Uploads a validated bitmap as texture `id` of `scene`, replacing any
+  /// Uploads a validated texture as texture `id` of `scene`, replacing any
   /// texture there before.
   void upload(uint16_t scene, int32_t id, const grid::TextureBitmap& bitmap);
   /// Nothing when that texture has not arrived.

@@ -1,11 +1,12 @@
 // libFuzzer target: the grid's wire forms as every receiver decodes them.
 // The first byte picks the form: even, a grid (decoded, validated, then
 // reconstructed by the rule with a small texture for every id it names);
-// odd, a texture bitmap (decoded, then sampled).
+// odd, a texture (decoded, then sampled).
 
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "grid/grid_codec.h"
@@ -22,9 +23,13 @@ void decodeAndReconstruct(std::span<const uint8_t> bytes) {
   if (size_t(grid.width) * size_t(grid.height) > size_t(4096) * 4096) return;
   int32_t textures = 0;
   for (const Sample& s : grid.samples) textures = std::max(textures, s.texture + 1);
-  const BitmapTextures source(std::vector<TextureBitmap>(
-      size_t(textures),
-      TextureBitmap{2, 2, true, 1, {0, 50, 100, 150, 200, 250, 1, 2, 3, 4, 5, 6}}));
+  // Bitmaps for even ids, checkers for odd ones.
+  std::vector<TextureBitmap> bitmaps;
+  for (int32_t id = 0; id < textures; ++id)
+    bitmaps.push_back(
+        id % 2 ? checkerTexture({{1, 0.5f, 0}, {0, 0.5f, 1}, 3})
+               : TextureBitmap{2, 2, true, 1, {0, 50, 100, 150, 200, 250, 1, 2, 3, 4, 5, 6}, {}});
+  const BitmapTextures source(std::move(bitmaps));
   std::vector<uint8_t> image;
   reconstruct(grid, &source, image);
 }

@@ -8,13 +8,23 @@ namespace {
 
 grid::TextureBitmap fromImage(const ImageTexture& t) {
   const Image8& image = t.image();
-  return {image.width, image.height, t.wrap() == WrapMode::Repeat, 1.0f, image.pixels};
+  return {image.width, image.height, t.wrap() == WrapMode::Repeat, 1.0f, image.pixels, {}};
+}
+
+grid::Rgb rgbOf(Color c) { return {c.x, c.y, c.z}; }
+
+grid::TextureBitmap fromChecker(const CheckerTexture& t) {
+  return grid::checkerTexture({rgbOf(t.even()), rgbOf(t.odd()), t.checks()});
 }
 
 grid::TextureBitmap bakeProcedural(const Texture& t, int side) {
   const float period = t.period();
-  grid::TextureBitmap b{side, side, period > 0, period > 0 ? period : 1.0f,
-                        std::vector<uint8_t>(size_t(side) * size_t(side) * 3)};
+  grid::TextureBitmap b{side,
+                        side,
+                        period > 0,
+                        period > 0 ? period : 1.0f,
+                        std::vector<uint8_t>(size_t(side) * size_t(side) * 3),
+                        {}};
   // Texel (i, j), j from the bottom, is row side - 1 - j of the bitmap.
   // The renderer's own pool type, so sanitizer builds get their back end.
   makeThreadPool(0)->parallelFor(size_t(side), [&](size_t row) {
@@ -30,6 +40,8 @@ grid::TextureBitmap bakeProcedural(const Texture& t, int side) {
 
 grid::TextureBitmap bakeTexture(const Texture& texture, int side) {
   if (const auto* image = dynamic_cast<const ImageTexture*>(&texture)) return fromImage(*image);
+  if (const auto* checker = dynamic_cast<const CheckerTexture*>(&texture))
+    return fromChecker(*checker);
   return bakeProcedural(texture, side);
 }
 

@@ -1,8 +1,8 @@
 #pragma once
-// A scene's textures as the bitmaps the grid's receivers sample (docs/GRID.md,
-// "Textures"): image textures as they are; procedural ones baked at texel
-// centres over one period of texture space when they repeat (a checker),
-// otherwise over the unit square with the edges clamped.
+// A scene's textures as the grid's receivers sample them (docs/GRID.md,
+// "Textures"): image textures as they are, a checker by its formula, other
+// procedural ones baked at texel centres over the unit square with the
+// edges clamped, or over one period of texture space when they repeat.
 
 #include <vector>
 

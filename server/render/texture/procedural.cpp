@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "grid/checker.h"
+
 namespace paprsek {
 namespace {
 
@@ -89,13 +91,7 @@ CheckerTexture::CheckerTexture(Color a, Color b, float checks) : a_(a), b_(b), c
 float CheckerTexture::period() const { return checks_ > 0 ? 2.0f / checks_ : 0.0f; }
 
 Color CheckerTexture::sample(Vec2 uv) const {
-  double s = std::floor(double(uv.x * checks_)) + std::floor(double(uv.y * checks_));
-  if (!std::isfinite(s)) return a_;
-  // The parity of the sum of floors: within 2^62 an integer's low bit
-  // (two's complement: right for negatives too), else std::fmod.
-  constexpr double kExact = 4611686018427387904.0;  // 2^62
-  const bool even = std::fabs(s) < kExact ? (int64_t(s) & 1) == 0 : std::fmod(s, 2.0) == 0;
-  return even ? a_ : b_;
+  return grid::checkerEven(uv.x, uv.y, checks_) ? a_ : b_;
 }
 
 void CheckerTexture::sampleMany(const Vec2* uv, int n, Color* out) const {

@@ -60,13 +60,17 @@ class ImageTexture final : public Texture {
   std::vector<uint32_t> words_;
 };
 
-/// Squares of two colours, `checks` squares per unit of u and of v.
+/// Squares of two colours, `checks` squares per unit of u and of v
+/// (grid/checker.h: a's where floor(u checks) + floor(v checks) is even).
 class CheckerTexture final : public Texture {
  public:
   CheckerTexture(Color a, Color b, float checks);
   Color sample(Vec2 uv) const override;
   void sampleMany(const Vec2* uv, int n, Color* out) const override;
   float period() const override;
+  Color even() const { return a_; }
+  Color odd() const { return b_; }
+  float checks() const { return checks_; }
 
  private:
   Color a_, b_;

@@ -1,4 +1,4 @@
-// Textures as the grid's receivers get them: bitmaps, their sampling, their
+// Textures as the grid's receivers get them: bitmaps and the checker, their sampling, their
 // wire form, and procedural textures baked into them.
 
 #include <gtest/gtest.h>
@@ -42,24 +42,21 @@ TEST(TextureBake, ImageTexturesSampleAsTheRendererDoes) {
   }
 }
 
-TEST(TextureBake, CheckerBakesOnePeriodThatRepeats) {
-  const CheckerTexture checker({1, 1, 1}, {0, 0, 0}, 3);
-  const grid::TextureBitmap bitmap = bakeTexture(checker, 256);
-  EXPECT_TRUE(bitmap.repeat);
-  EXPECT_FLOAT_EQ(bitmap.period, 2.0f / 3);
-  // Away from the checks' edges the bitmap gives the formula's colour.
+TEST(TextureBake, CheckerTravelsAsItsFormula) {
+  const CheckerTexture checker({1, 0.5f, 0}, {0, 0.25f, 1}, 3);
+  const grid::TextureBitmap t = bakeTexture(checker, 256);
+  ASSERT_TRUE(t.checker);
+  EXPECT_EQ(t.width, 0);
+  EXPECT_TRUE(t.rgb.empty());
+  EXPECT_NO_THROW(grid::validateBitmap(t));
+  // The same colour as the renderer's everywhere, the checks' edges included.
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> uv(-20, 20);
-  int compared = 0;
   for (int i = 0; i < 5000; ++i) {
-    const float u = uv(rng), v = uv(rng);
-    const auto nearEdge = [](float t) { return std::fabs(t * 3 - std::round(t * 3)) < 0.02f; };
-    if (nearEdge(u) || nearEdge(v)) continue;
-    ++compared;
-    ASSERT_NEAR(grid::sampleBitmap(bitmap, u, v).r, checker.sample({u, v}).x, 1e-6f)
-        << u << "," << v;
+    const float u = i % 2 ? uv(rng) : std::round(uv(rng) * 3) / 3, v = uv(rng);
+    const Color want = checker.sample({u, v});
+    EXPECT_EQ(grid::sampleBitmap(t, u, v), (grid::Rgb{want.x, want.y, want.z})) << u << "," << v;
   }
-  EXPECT_GT(compared, 4000);
 }
 
 TEST(TextureBake, NonRepeatingTexturesClampTheUnitSquare) {
@@ -76,9 +73,12 @@ TEST(TextureBake, NonRepeatingTexturesClampTheUnitSquare) {
 }
 
 TEST(TextureBitmapCodec, RoundTrips) {
-  grid::TextureBitmap b{3, 2, false, 0.25f, std::vector<uint8_t>(18)};
+  grid::TextureBitmap b{3, 2, false, 0.25f, std::vector<uint8_t>(18), {}};
   for (size_t i = 0; i < b.rgb.size(); ++i) b.rgb[i] = uint8_t(i * 13);
   EXPECT_EQ(grid::decodeTextureBitmap(grid::encodeTextureBitmap(b)), b);
+  const grid::TextureBitmap c =
+      grid::checkerTexture({{0.9f, 0.9f, 0.85f}, {0.2f, 0.22f, 0.25f}, 1.5f});
+  EXPECT_EQ(grid::decodeTextureBitmap(grid::encodeTextureBitmap(c)), c);
 }
 
 TEST(TextureBitmapCodec, RefusesBadBitmapsByName) {
@@ -90,15 +90,29 @@ TEST(TextureBitmapCodec, RefusesBadBitmapsByName) {
     }
     return std::string();
   };
-  EXPECT_NE(refusal({0, 2, true, 1, {}}).find("empty"), std::string::npos);
-  EXPECT_NE(refusal({5000, 1, true, 1, std::vector<uint8_t>(15000)}).find("limit"),
+  EXPECT_NE(refusal({0, 2, true, 1, {}, {}}).find("empty"), std::string::npos);
+  EXPECT_NE(refusal({5000, 1, true, 1, std::vector<uint8_t>(15000), {}}).find("limit"),
             std::string::npos);
-  EXPECT_NE(refusal({2, 2, true, 1, std::vector<uint8_t>(11)}).find("11 bytes"), std::string::npos);
-  EXPECT_NE(refusal({1, 1, true, NAN, std::vector<uint8_t>(3)}).find("period"), std::string::npos);
+  EXPECT_NE(refusal({2, 2, true, 1, std::vector<uint8_t>(11), {}}).find("11 bytes"),
+            std::string::npos);
+  EXPECT_NE(refusal({1, 1, true, NAN, std::vector<uint8_t>(3), {}}).find("period"),
+            std::string::npos);
+  const grid::CheckerPattern fine{{1, 1, 1}, {0, 0, 0}, 2};
+  grid::TextureBitmap withTexels = grid::checkerTexture(fine);
+  withTexels.width = withTexels.height = 1, withTexels.rgb.assign(3, 0);
+  EXPECT_NE(refusal(withTexels).find("checker with texels"), std::string::npos);
+  EXPECT_NE(refusal(grid::checkerTexture({{1, 1.5f, 1}, {0, 0, 0}, 2})).find("colours"),
+            std::string::npos);
+  EXPECT_NE(refusal(grid::checkerTexture({{1, 1, 1}, {0, NAN, 0}, 2})).find("colours"),
+            std::string::npos);
+  for (float checks : {0.0f, -1.0f, INFINITY, NAN})
+    EXPECT_NE(refusal(grid::checkerTexture({{1, 1, 1}, {0, 0, 0}, checks})).find("checks"),
+              std::string::npos)
+        << checks;
 }
 
 TEST(TextureBitmapCodec, RefusesMalformedInputWithAReason) {
-  const grid::TextureBitmap b{2, 2, true, 1, std::vector<uint8_t>(12, 7)};
+  const grid::TextureBitmap b{2, 2, true, 1, std::vector<uint8_t>(12, 7), {}};
   std::vector<uint8_t> bytes = grid::encodeTextureBitmap(b);
   for (size_t n : {size_t(0), size_t(3), bytes.size() - 1}) {
     std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + ptrdiff_t(n));
@@ -106,19 +120,25 @@ TEST(TextureBitmapCodec, RefusesMalformedInputWithAReason) {
   }
   // Well-formed zstd frames of something that is not a texture.
   const auto frameOf = [](std::vector<uint8_t> raw) { return grid::zstdCompress(raw, "test"); };
-  std::vector<uint8_t> header = {'P', 'T', 'E', 'X', 1, 1, 0, 1, 0, 7, 0, 0, 0x80, 0x3f, 1, 2, 3};
-  const auto reason = [](const std::vector<uint8_t>& input) {
+  std::vector<uint8_t> header = {'P', 'T', 'E', 'X', 2,    0,    1, 0, 1,
+                                 0,   7,   0,   0,   0x80, 0x3f, 1, 2, 3};
+  const auto reason = [&](const std::vector<uint8_t>& raw) {
     try {
-      grid::decodeTextureBitmap(input);
+      grid::decodeTextureBitmap(frameOf(raw));
     } catch (const grid::GridCodecError& e) {
       return std::string(e.what());
     }
     return std::string("decoded");
   };
-  EXPECT_NE(reason(frameOf(header)).find("wrap mode 7"), std::string::npos)
-      << reason(frameOf(header));
+  EXPECT_NE(reason(header).find("wrap mode 7"), std::string::npos) << reason(header);
+  header[5] = 9;
+  EXPECT_NE(reason(header).find("kind 9"), std::string::npos) << reason(header);
+  header[5] = 1;  // a checker, of too few bytes
+  EXPECT_NE(reason(header).find("checker of 18 bytes"), std::string::npos) << reason(header);
+  header[4] = 1;
+  EXPECT_NE(reason(header).find("version 1, expected 2"), std::string::npos) << reason(header);
   header[0] = 'X';
-  EXPECT_NE(reason(frameOf(header)).find("not a texture"), std::string::npos);
+  EXPECT_NE(reason(header).find("not a texture"), std::string::npos);
   const std::vector<uint8_t> random = {0x28, 0xb5, 0x2f, 0xfd, 0, 0, 0};
   try {
     grid::decodeTextureBitmap(random);

@@ -129,9 +129,12 @@ TEST(CheckerTexture, ParityHoldsFarFromTheOrigin) {
   EXPECT_EQ(t.sample({-3.5f, -0.5f}), b);  // -4 and -1
   EXPECT_EQ(t.sample({3e7f, 1.5f}), b);    // an even float beyond 2^24, and 1
   EXPECT_EQ(t.sample({-3e7f, 1.5f}), b);
-  EXPECT_EQ(t.sample({1e18f, 1.5f}), a);  // beyond 2^53 the 1 is lost in the sum
-  EXPECT_EQ(t.sample({1e30f, 1.5f}), a);  // beyond int64 too
+  // Parities, not a sum of floors, so the odd 1 counts however large the other.
+  EXPECT_EQ(t.sample({1e18f, 1.5f}), b);
+  EXPECT_EQ(t.sample({1e30f, 1.5f}), b);
   EXPECT_EQ(t.sample({-1e30f, -1e30f}), a);
+  EXPECT_EQ(t.sample({INFINITY, 1.5f}), a);  // a non-finite coordinate: an even check
+  EXPECT_EQ(t.sample({0.5f, NAN}), a);
 }
 
 TEST(Texture, SampleManyEqualsSampleOnEveryTexture) {

@@ -1,0 +1,33 @@
+#pragma once
+// The procedural checker as every reader evaluates it: the renderer's
+// texture, and the grid's receivers, which draw it from this formula (its
+// GLSL twin in the client) rather than from a baked bitmap (docs/GRID.md,
+// "Textures").
+
+#include <cmath>
+
+#include "grid/grid_frame.h"
+
+namespace paprsek::grid {
+
+struct CheckerPattern {
+  Rgb even, odd;     // the colours of the two kinds of check
+  float checks = 1;  // checks per texture-space unit in u and in v
+  bool operator==(const CheckerPattern&) const = default;
+};
+
+/// Whether (u, v) lies in an even check: floor(u k) and floor(v k) of the
+/// same parity, in float arithmetic as a GPU has it. The parity of an
+/// integral float x is x - 2 floor(x / 2), exact at any size (every float
+/// from 2^24 on is even); a non-finite coordinate gives an even check.
+inline bool checkerEven(float u, float v, float checks) {
+  const float cu = std::floor(u * checks), cv = std::floor(v * checks);
+  const float pu = cu - 2.0f * std::floor(cu * 0.5f), pv = cv - 2.0f * std::floor(cv * 0.5f);
+  return !(std::fabs(pu - pv) == 1.0f);
+}
+
+inline Rgb sampleChecker(const CheckerPattern& c, float u, float v) {
+  return checkerEven(u, v, c.checks) ? c.even : c.odd;
+}
+
+}  // namespace paprsek::grid
