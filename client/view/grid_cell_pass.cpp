@@ -96,7 +96,8 @@ std::optional<std::string> GridCellPass::checkLimits(const grid::GridFrame& grid
     return "a " + std::to_string(grid.width) + "x" + std::to_string(grid.height) +
            " traced image: larger than this GPU's textures (" + std::to_string(maxTextureSize_) +
            ")";
-  // A cell takes three texels of its buffer; a sample three (textured) or one.
+  // A cell takes three texels of its buffer; a sample three (textured) or
+  // up to two (its colour, and under its check).
   const size_t texels =
       std::max(grid.cells.size() * 3, grid.samples.size() * (kTexturedFloats / 4));
   if (texels > size_t(maxBufferTexels_))

@@ -1,6 +1,7 @@
 #include "view/grid_draw_list.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "grid/cell_geometry.h"
 #include "grid/reconstruct.h"
@@ -26,14 +27,54 @@ CellRecord recordOf(const GridFrame& grid, const Cell& cell) {
   return c;
 }
 
-void packSamples(const GridFrame& grid, bool anyTextured, GridDrawList& list) {
-  list.colors.resize(grid.samples.size() * 4);
-  list.textured.resize(anyTextured ? grid.samples.size() * kTexturedFloats : 0);
-  float* c = list.colors.data();
-  for (const grid::Sample& s : grid.samples) {
-    c[0] = s.color.r, c[1] = s.color.g, c[2] = s.color.b, c[3] = 0;
-    c += 4;
+const grid::CheckerPattern* checkerOf(const grid::Sample& s, CheckerLookup checkers) {
+  return s.texture >= 0 && size_t(s.texture) < checkers.size() ? checkers[size_t(s.texture)]
+                                                               : nullptr;
+}
+
+// Whether a coordinate (in checks) lies further from its check's edges than
+// the blends of such coordinates can round: a margin that grows with its size.
+bool wellInside(float c) {
+  const float f = c - std::floor(c), margin = 1e-4f + 1e-5f * std::fabs(c);
+  return f > margin && 1 - f > margin;  // false for NaN and infinities
+}
+
+/// Whether the cell's corners, all of the top-left one's checker, lie well
+/// inside one check of it.
+bool inOneCheck(const GridFrame& grid, const Cell& cell, const grid::CheckerPattern& checker) {
+  const grid::Sample& first = grid.samples[cell.corners[grid::kTopLeft]];
+  const float u0 = std::floor(first.u * checker.checks), v0 = std::floor(first.v * checker.checks);
+  for (uint32_t corner : cell.corners) {
+    const grid::Sample& s = grid.samples[corner];
+    const float u = s.u * checker.checks, v = s.v * checker.checks;
+    if (s.texture != first.texture || std::floor(u) != u0 || std::floor(v) != v0 ||
+        !wellInside(u) || !wellInside(v))
+      return false;
   }
+  return true;
+}
+
+/// The checker sample's colour under its own check: the texel times
+/// modulate plus add, as reconstruct.cpp lights a textured pixel.
+grid::Rgb underItsCheck(const grid::Sample& s, const grid::CheckerPattern& checker) {
+  const grid::Rgb t = grid::sampleChecker(checker, s.u, s.v);
+  return {t.r * s.modulate.r + s.add.r, t.g * s.modulate.g + s.add.g, t.b * s.modulate.b + s.add.b};
+}
+
+void putColor(float* c, const grid::Rgb& rgb) {
+  c[0] = rgb.r, c[1] = rgb.g, c[2] = rgb.b, c[3] = 0;
+}
+
+void packSamples(const GridFrame& grid, bool anyTextured, bool anyChecked, CheckerLookup checkers,
+                 GridDrawList& list) {
+  const size_t n = grid.samples.size();
+  list.colors.assign(n * (anyChecked ? 8 : 4), 0.0f);
+  for (size_t i = 0; i < n; ++i) putColor(&list.colors[i * 4], grid.samples[i].color);
+  if (anyChecked)
+    for (size_t i = 0; i < n; ++i)
+      if (const grid::CheckerPattern* checker = checkerOf(grid.samples[i], checkers))
+        putColor(&list.colors[(n + i) * 4], underItsCheck(grid.samples[i], *checker));
+  list.textured.resize(anyTextured ? n * kTexturedFloats : 0);
   if (!anyTextured) return;
   float* t = list.textured.data();
   for (const grid::Sample& s : grid.samples) {
@@ -77,15 +118,27 @@ CellRun append(std::vector<CellRecord>& cells, const std::vector<CellRecord>& ru
 
 }  // namespace
 
-void buildDrawList(const GridFrame& grid, GridDrawList& list) {
+void buildDrawList(const GridFrame& grid, CheckerLookup checkers, GridDrawList& list) {
   for (auto& run : list.byFill) run.clear();
-  bool anyTextured = false;
+  bool anyTextured = false, anyChecked = false;
   for (const Cell& cell : grid.cells) {
     if (cell.fill == CellFill::Traced) continue;  // placed by placeTracedPixels
     CellRecord c = recordOf(grid, cell);
     if (c.pixels[0] == c.pixels[1] || c.pixels[2] == c.pixels[3])
       continue;  // a cell narrower than a pixel owns none
-    anyTextured |= cell.fill == CellFill::Textured;
+    if (cell.fill == CellFill::Textured) {
+      const grid::CheckerPattern* checker =
+          checkerOf(grid.samples[cell.corners[grid::kTopLeft]], checkers);
+      if (checker && inOneCheck(grid, cell, *checker)) {
+        // Its corners' colours under the check follow the samples' own.
+        for (uint32_t& corner : c.corners) corner += uint32_t(grid.samples.size());
+        c.fill = uint32_t(CellFill::Interpolate);
+        list.byFill[int(CellFill::Interpolate)].push_back(c);
+        anyChecked = true;
+        continue;
+      }
+      anyTextured = true;
+    }
     list.byFill[int(cell.fill)].push_back(c);
   }
   list.cells.clear();
@@ -94,7 +147,7 @@ void buildDrawList(const GridFrame& grid, GridDrawList& list) {
   list.interpolated = append(list.cells, list.byFill[int(CellFill::Interpolate)]);
   list.corner = append(list.cells, list.byFill[int(CellFill::Corner)]);
   groupTextured(grid, list.byFill[int(CellFill::Textured)], list);
-  packSamples(grid, anyTextured, list);
+  packSamples(grid, anyTextured, anyChecked, checkers, list);
   placeTracedPixels(grid, list.traced);
 }
 

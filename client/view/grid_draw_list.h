@@ -9,8 +9,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "grid/checker.h"
 #include "grid/grid_frame.h"
 #include "view/traced_layer.h"
 
@@ -50,7 +52,9 @@ struct GridDrawList {
   std::vector<CellRecord> cells;  // the runs below, one after another
   CellRun interpolated, corner;
   std::vector<TextureGroup> groups;  // the textured cells, after the others
-  std::vector<float> colors;         // 4 per sample: r, g, b, 0
+  // 4 per sample: r, g, b, 0; then, when a checker's cells join the
+  // interpolated ones, 4 per sample again: the sample under its check.
+  std::vector<float> colors;
   // kTexturedFloats per sample when any cell is textured: u / depth, v / depth,
   // 1 / depth (blended, they give perspective-correct u, v), 0, modulate, 0, add, 0.
   std::vector<float> textured;
@@ -60,9 +64,18 @@ struct GridDrawList {
   std::vector<uint64_t> textureKeys;
 };
 
+/// The scene's checkers by texture id: nullptr for a bitmap; ids past the
+/// end are bitmaps too.
+using CheckerLookup = std::span<const grid::CheckerPattern* const>;
+
 /// Fills `list` from a validated grid (decodeGrid validates), reusing its
-/// storage from frame to frame.
-void buildDrawList(const grid::GridFrame& grid, GridDrawList& list);
+/// storage from frame to frame. A textured cell of a checker whose corners
+/// lie well inside one check has every pixel in that check (a pixel's
+/// coordinates blend the corners' with positive weights), so it joins the
+/// interpolated cells with the corners' colours under that check, its
+/// colour times modulate plus add: the same picture within a rounding, at
+/// a third of the values to interpolate per pixel.
+void buildDrawList(const grid::GridFrame& grid, CheckerLookup checkers, GridDrawList& list);
 
 /// The outlines drawCellOutlines paints (reconstruct.h), as rectangles:
 /// each leaf's top and left edges at the displayed scale, in cell order, so

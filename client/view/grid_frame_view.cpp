@@ -64,7 +64,8 @@ void GridFrameView::present(const ReceivedFrame& frame, FrameCost& cost) {
   }
   cost.decodeMs = frame.decodeMs + msSince(start);
   start = Clock::now();
-  buildDrawList(*grid, list_);
+  textures_.listCheckers(frame.info.sceneIndex, checkers_);
+  buildDrawList(*grid, checkers_, list_);
   cells_.upload(list_);
   grid_ = std::move(grid);
   scene_ = frame.info.sceneIndex;

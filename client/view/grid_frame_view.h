@@ -55,6 +55,7 @@ class GridFrameView final : public FrameView {
   OffscreenTarget target_;
   GridTextures textures_;
   GridDrawList list_;
+  std::vector<const grid::CheckerPattern*> checkers_;  // the shown scene's, by id
   std::vector<OutlineRect> rects_;
   std::shared_ptr<const grid::GridFrame> grid_;  // the frame shown
   uint16_t scene_ = 0;

@@ -62,4 +62,15 @@ void GridTextures::keepFirst(uint16_t scene, int32_t count) {
   }
 }
 
+void GridTextures::listCheckers(uint16_t scene,
+                                std::vector<const grid::CheckerPattern*>& out) const {
+  out.clear();
+  for (auto it = textures_.lower_bound({scene, 0});
+       it != textures_.end() && it->first.first == scene; ++it) {
+    if (!it->second.checker) continue;
+    out.resize(size_t(it->first.second) + 1, nullptr);
+    out.back() = &*it->second.checker;
+  }
+}
+
 }  // namespace paprsek::client

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "grid/texture_bitmap.h"
 
@@ -36,6 +37,9 @@ class GridTextures {
   const GridTexture* find(uint16_t scene, int32_t id) const;
   /// Forgets the scene's textures from `count` on (its list got shorter).
   void keepFirst(uint16_t scene, int32_t count);
+  /// The scene's checkers by id into `out` (nullptr for the other ids), up
+  /// to its last checker.
+  void listCheckers(uint16_t scene, std::vector<const grid::CheckerPattern*>& out) const;
 
  private:
   std::map<std::pair<uint16_t, int32_t>, GridTexture> textures_;

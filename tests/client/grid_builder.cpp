@@ -99,6 +99,20 @@ class Builder {
 
 GridFrame buildGrid(const GridRecipe& recipe) { return Builder(recipe).build(); }
 
+void layOnAFloor(grid::GridFrame& g, float pixelsPerUnit) {
+  for (const Cell& c : g.cells) {
+    if (c.fill != CellFill::Textured) continue;
+    const grid::CellBox b = grid::cellBox(g, c);
+    const float xs[4] = {b.x0, b.x1, b.x0, b.x1}, ys[4] = {b.y0, b.y0, b.y1, b.y1};
+    for (int k = 0; k < 4; ++k) {
+      Sample& s = g.samples[c.corners[size_t(k)]];
+      s.depth = 1 + 3 * ys[k] / float(g.height);
+      s.u = (xs[k] - 0.37f * float(g.width)) / pixelsPerUnit * s.depth;
+      s.v = ys[k] / pixelsPerUnit * s.depth;
+    }
+  }
+}
+
 std::vector<grid::TextureBitmap> testBitmaps(int count, uint32_t seed) {
   std::mt19937 random(seed);
   std::vector<grid::TextureBitmap> bitmaps;

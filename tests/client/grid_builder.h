@@ -26,6 +26,12 @@ struct GridRecipe {
 
 grid::GridFrame buildGrid(const GridRecipe& recipe);
 
+/// Gives the textured cells' corners the coordinates of a floor seen in
+/// perspective: u, v grow by one every `pixelsPerUnit` pixels near the top,
+/// the depth from 1 at the top to 4 at the bottom (each corner from its
+/// place in the image), so checks cover many cells and cross others.
+void layOnAFloor(grid::GridFrame& g, float pixelsPerUnit);
+
 /// Small bitmaps of both wrap modes (and a period other than 1) for the
 /// textured cells: `count` of them.
 std::vector<grid::TextureBitmap> testBitmaps(int count, uint32_t seed);

@@ -156,6 +156,22 @@ TEST_F(GridView, EveryFillMatchesTheSoftwareReconstruction) {
   }
 }
 
+// A checker floor: cells inside one check drawn as interpolated cells under
+// it, the others by the checker's shader, beside a bitmap's cells.
+TEST_F(GridView, CheckerCellsMatchTheSoftwareReconstruction) {
+  open(320, 240);
+  std::vector<grid::TextureBitmap> textures = testBitmaps(2, 17);
+  textures[0] = grid::checkerTexture({{0.9f, 0.85f, 0.8f}, {0.15f, 0.2f, 0.3f}, 1});
+  setTextures(textures);
+  GridRecipe recipe{.width = 320, .height = 240, .depth = 3, .textures = 2, .seed = 19};
+  grid::GridFrame g = buildGrid(recipe);
+  layOnAFloor(g, 60);
+  present(frameOf(g));
+  ImageDifference d = compareImages(view_->readTraced().rgb, reconstructed(g, textures));
+  expectClose(d, "checker floor");
+  EXPECT_LE(d.maxChannelDifference, 2);
+}
+
 // Each fill's cells are drawn kQuadsPerDraw quads at a time, and a cell of
 // hundreds of pixels is one quad like any other.
 TEST_F(GridView, LongRunsAndLargeCellsAreDrawnWhole) {

@@ -16,6 +16,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace paprsek::client;
   static GridDrawList list;
+  // Texture 1 a checker, so that cells of both kinds are made.
+  static const paprsek::grid::CheckerPattern checker{{1, 1, 1}, {0, 0, 0}, 2};
+  static const paprsek::grid::CheckerPattern* const kCheckers[] = {nullptr, &checker};
   Recording recording;
   try {
     RecordingParser parser;
@@ -28,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (frame.mode != paprsek::proto::StreamMode::Grid) continue;
     decodeGridPayload(frame);
     // A small largest point, so that both points and quads are made.
-    if (frame.grid) buildDrawList(*frame.grid, list);
+    if (frame.grid) buildDrawList(*frame.grid, kCheckers, list);
   }
   return 0;
 }
