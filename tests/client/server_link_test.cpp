@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <thread>
 
 #include "fake_server.h"
@@ -25,19 +26,23 @@ LinkOptions fastOptions(const FakeServer& server) {
   return o;
 }
 
-/// Events until one of type T comes (others are kept in `seen`).
+/// The next event of type T, those before it passed over. The link hands
+/// over all its events at once: `pending` keeps those after it for the
+/// next call.
 template <class T>
-std::optional<T> awaitEvent(ServerLink& link, std::vector<LinkEvent>& seen,
+std::optional<T> awaitEvent(ServerLink& link, std::deque<LinkEvent>& pending,
                             Millis timeout = Millis(3000)) {
   auto deadline = Clock::now() + timeout;
-  while (Clock::now() < deadline) {
-    for (LinkEvent& e : link.takeEvents()) {
-      seen.push_back(e);
+  while (true) {
+    while (!pending.empty()) {
+      LinkEvent e = std::move(pending.front());
+      pending.pop_front();
       if (auto* t = std::get_if<T>(&e)) return *t;
     }
-    std::this_thread::sleep_for(Millis(5));
+    if (Clock::now() >= deadline) return std::nullopt;
+    for (LinkEvent& e : link.takeEvents()) pending.push_back(std::move(e));
+    if (pending.empty()) std::this_thread::sleep_for(Millis(5));
   }
-  return std::nullopt;
 }
 
 TEST(ServerLink, ConnectsSendsTheCameraAndPingsWhileIdle) {
@@ -48,8 +53,8 @@ TEST(ServerLink, ConnectsSendsTheCameraAndPingsWhileIdle) {
   link.outgoing().setCamera(camera, 42);
   auto c = server.accept(Millis(3000));
   ASSERT_TRUE(c && c->handshake(Millis(3000)));
-  std::vector<LinkEvent> seen;
-  auto welcome = awaitEvent<event::Connected>(link, seen);
+  std::deque<LinkEvent> pending;
+  auto welcome = awaitEvent<event::Connected>(link, pending);
   ASSERT_TRUE(welcome);
   EXPECT_EQ(welcome->welcome.scenes.size(), 3u);
   auto sent = c->await<proto::SetCamera>(Millis(2000));
@@ -73,15 +78,15 @@ TEST(ServerLink, AMalformedFrameIsAnErrorAndTheLinkReconnects) {
   std::vector<uint8_t> bad = proto::encode(test::flatFrame(1, 64, 48, 128));
   bad[proto::kHeaderSize + 20] = 7;  // frame kind 7 does not exist
   c->send(bad);
-  std::vector<LinkEvent> seen;
-  auto problem = awaitEvent<event::Problem>(link, seen);
+  std::deque<LinkEvent> pending;
+  auto problem = awaitEvent<event::Problem>(link, pending);
   ASSERT_TRUE(problem);
   EXPECT_EQ(problem->text, "bad message from the server: Frame: kind: expected 0..2, got 7");
   // The link keeps running: it dials again and takes good frames.
   auto again = server.accept(Millis(3000));
   ASSERT_TRUE(again && again->handshake(Millis(3000)));
   again->send(proto::encode(test::flatFrame(1, 64, 48, 128)));
-  auto frame = awaitEvent<event::FrameArrived>(link, seen);
+  auto frame = awaitEvent<event::FrameArrived>(link, pending);
   ASSERT_TRUE(frame);
   EXPECT_EQ(frame->frame.info.width, 64);
   EXPECT_EQ(frame->frame.connection, 2u);
@@ -94,11 +99,11 @@ TEST(ServerLink, AVersionRefusalIsFinal) {
   ASSERT_TRUE(c && c->await<proto::Hello>(Millis(3000)));
   c->send(proto::encode(proto::Error{proto::ErrorCode::VersionMismatch, 1,
                                      "Hello: version 1 is not the server's version 2"}));
-  std::vector<LinkEvent> seen;
+  std::deque<LinkEvent> pending;
   std::optional<LinkStatus> refused;
   auto deadline = Clock::now() + Millis(3000);
   while (!refused && Clock::now() < deadline)
-    if (auto s = awaitEvent<event::StatusChanged>(link, seen, Millis(100));
+    if (auto s = awaitEvent<event::StatusChanged>(link, pending, Millis(100));
         s && s->status.state == LinkState::Refused)
       refused = s->status;
   ASSERT_TRUE(refused);
@@ -119,15 +124,15 @@ TEST(ServerLink, RefusedSettingsAreUndoneAndTheRestIsRestoredOnReconnect) {
   proto::Frame f = test::flatFrame(1, 64, 48, 10);
   f.info.settingsSequence = first->sequence;  // the server applied shadows=false
   c->send(proto::encode(f));
-  std::vector<LinkEvent> seen;
-  ASSERT_TRUE(awaitEvent<event::FrameArrived>(link, seen));
+  std::deque<LinkEvent> pending;
+  ASSERT_TRUE(awaitEvent<event::FrameArrived>(link, pending));
   link.outgoing().changeSettings({{proto::SettingKey::StreamMode, int64_t(1)}});
   link.flush();
   auto grid = c->await<proto::SetSettings>(Millis(2000));
   ASSERT_TRUE(grid);
   c->send(proto::encode(proto::Error{proto::ErrorCode::Unsupported, 0x0011,
                                      "SetSettings: stream_mode grid is not offered yet"}));
-  auto refused = awaitEvent<event::SettingsRefused>(link, seen);
+  auto refused = awaitEvent<event::SettingsRefused>(link, pending);
   ASSERT_TRUE(refused);
   ASSERT_EQ(refused->entries.size(), 1u);
   EXPECT_EQ(refused->entries[0].key, proto::SettingKey::StreamMode);
