@@ -1,8 +1,10 @@
 #include "grid/grid_codec.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "grid/canonical_order.h"
@@ -109,17 +111,43 @@ void writeValues(Writer& w, const SamplePrediction& prediction, std::vector<int6
                   [&](size_t i, int64_t predicted) { w.signedDelta(values[i] - predicted); });
 }
 
-/// One value per sample into `values` (zero where absent), reusing its
-/// storage: a grid has one such array per coded field.
-void readValues(Reader& r, const SamplePrediction& prediction, int64_t lo, int64_t hi,
-                const char* what, std::vector<int64_t>& values) {
-  if (!prediction.everyOnePresent()) std::fill(values.begin(), values.end(), 0);
-  prediction.walk(values, [&](size_t i, int64_t predicted) {
-    values[i] = predicted + r.signedDelta();
-    if (values[i] < lo || values[i] > hi)
-      throw GridCodecError(std::string("grid: ") + what + " of sample " + std::to_string(i) +
-                           " is out of range");
+/// A coded field, for its range check and its errors.
+struct Field {
+  const char* what;
+  int64_t lo, hi;
+};
+
+/// A field's values, one per sample (left unset where absent: nothing
+/// reads them). Within 32 bits: colours are 16, coordinates 31 with sign.
+using Column = std::unique_ptr<int32_t[]>;
+
+/// N fields of the samples the prediction visits, on the wire one field
+/// after another, each value as its delta from the prediction: the deltas
+/// are read first, then the predictions walked once for all N fields.
+template <size_t N>
+std::array<Column, N> readFields(Reader& r, const SamplePrediction& prediction,
+                                 const std::array<Field, N>& fields) {
+  const size_t present = prediction.presentCount();
+  const auto deltas = std::make_unique_for_overwrite<int64_t[]>(N * present);
+  for (size_t k = 0; k < N * present; ++k) deltas[k] = r.signedDelta();
+  std::array<Column, N> columns;
+  std::array<int32_t*, N> at;
+  for (size_t f = 0; f < N; ++f) {
+    columns[f] = std::make_unique_for_overwrite<int32_t[]>(prediction.sampleCount());
+    at[f] = columns[f].get();
+  }
+  size_t step = 0;
+  prediction.walk(at, [&](size_t i, const std::array<int64_t, N>& predicted) {
+    for (size_t f = 0; f < N; ++f) {
+      const int64_t v = predicted[f] + deltas[f * present + step];
+      if (v < fields[f].lo || v > fields[f].hi)
+        throw GridCodecError(std::string("grid: ") + fields[f].what + " of sample " +
+                             std::to_string(i) + " is out of range");
+      at[f][i] = int32_t(v);
+    }
+    ++step;
   });
+  return columns;
 }
 
 constexpr float Rgb::*kChannels[3] = {&Rgb::r, &Rgb::g, &Rgb::b};
@@ -131,33 +159,39 @@ void writeColors(Writer& w, const SamplePrediction& prediction, const std::vecto
                 valuesOf(samples, [&](const Sample& s) { return toFixed(s.*field.*channel); }));
 }
 
-void readColors(Reader& r, const SamplePrediction& prediction, std::vector<Sample>& samples,
-                Rgb Sample::*field, std::vector<int64_t>& values) {
-  for (float Rgb::*channel : kChannels) {
-    readValues(r, prediction, 0, kMaxFixedColor, "a colour", values);
-    for (size_t i = 0; i < samples.size(); ++i)
-      samples[i].*field.*channel = fromFixed(uint16_t(values[i]));
-  }
+constexpr Field kColor{"a colour", 0, kMaxFixedColor};
+
+void readColors(Reader& r, const SamplePrediction& prediction, std::vector<Sample>& samples) {
+  const auto c = readFields<3>(r, prediction, {kColor, kColor, kColor});
+  for (size_t i = 0; i < samples.size(); ++i)
+    samples[i].color = {fromFixed(uint16_t(c[0][i])), fromFixed(uint16_t(c[1][i])),
+                        fromFixed(uint16_t(c[2][i]))};
 }
 
 /// The textured samples' texture, coordinates, modulating and additive
 /// colours (a grid without textured samples carries none of them).
 void readTexturing(Reader& r, const std::vector<Predictor>& predictors,
-                   const std::vector<bool>& textured, std::vector<Sample>& samples,
-                   std::vector<int64_t>& values) {
+                   const std::vector<bool>& textured, std::vector<Sample>& samples) {
   const SamplePrediction texturedOnly(predictors, textured);
-  readValues(r, texturedOnly, 0, 0x7fffffff, "the texture index", values);
-  for (size_t i = 0; i < samples.size(); ++i)
-    if (textured[i]) samples[i].texture = int32_t(values[i]);
-  for (float Sample::*coordinate : {&Sample::u, &Sample::v, &Sample::depth}) {
-    const bool depth = coordinate == &Sample::depth;
-    readValues(r, texturedOnly, depth ? 1 : -kMaxFixedCoordinate, kMaxFixedCoordinate,
-               depth ? "a depth" : "a texture coordinate", values);
-    for (size_t i = 0; i < samples.size(); ++i)
-      if (textured[i]) samples[i].*coordinate = float(values[i]) / kCoordinateScale;
+  constexpr Field kCoordinate{"a texture coordinate", -kMaxFixedCoordinate, kMaxFixedCoordinate};
+  const auto t = readFields<10>(
+      r, texturedOnly,
+      {Field{"the texture index", 0, 0x7fffffff}, kCoordinate, kCoordinate,
+       Field{"a depth", 1, kMaxFixedCoordinate}, kColor, kColor, kColor, kColor, kColor, kColor});
+  const auto color = [&](size_t first, size_t i) {
+    return Rgb{fromFixed(uint16_t(t[first][i])), fromFixed(uint16_t(t[first + 1][i])),
+               fromFixed(uint16_t(t[first + 2][i]))};
+  };
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (!textured[i]) continue;
+    Sample& s = samples[i];
+    s.texture = t[0][i];
+    s.u = float(t[1][i]) / kCoordinateScale;
+    s.v = float(t[2][i]) / kCoordinateScale;
+    s.depth = float(t[3][i]) / kCoordinateScale;
+    s.modulate = color(4, i);
+    s.add = color(7, i);
   }
-  readColors(r, texturedOnly, samples, &Sample::modulate, values);
-  readColors(r, texturedOnly, samples, &Sample::add, values);
 }
 
 }  // namespace
@@ -247,8 +281,7 @@ GridFrame decodeGrid(std::span<const uint8_t> bytes) {
   g.samples.resize(samples);
   std::vector<bool> all(samples, true), textured(samples);
   const SamplePrediction everyOne(predictors, all);
-  std::vector<int64_t> values(samples);
-  readColors(r, everyOne, g.samples, &Sample::color, values);
+  readColors(r, everyOne, g.samples);
   std::vector<uint8_t> flags;
   r.bytes((samples + 7) / 8, flags);
   bool anyTextured = false;
@@ -256,7 +289,7 @@ GridFrame decodeGrid(std::span<const uint8_t> bytes) {
     textured[i] = flags[i / 8] & (1u << (i % 8));
     anyTextured = anyTextured || textured[i];
   }
-  if (anyTextured) readTexturing(r, predictors, textured, g.samples, values);
+  if (anyTextured) readTexturing(r, predictors, textured, g.samples);
   r.bytes(traced, g.tracedPixels);
   if (r.left() != 0) throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
   if (auto error = validate(g)) throw GridCodecError("grid: " + *error);

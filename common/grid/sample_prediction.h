@@ -7,6 +7,8 @@
 // prediction differs.
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -32,23 +34,39 @@ class SamplePrediction {
 
   bool everyOnePresent() const { return allPresent_; }
 
-  /// Calls code(i, prediction) for every present sample in order; code
-  /// reads or writes values[i]. values has one entry per sample.
-  template <class Code>
-  void walk(std::vector<int64_t>& values, Code&& code) const {
-    int64_t last = 0;
+  /// Calls code(i, predicted) for every present sample i in order, where
+  /// predicted[f] predicts columns[f][i] from the values code has stored
+  /// there for earlier samples: N fields of the samples walked at once
+  /// (each column has one entry per sample, of 32 or 64 bits; predictions
+  /// are made in 64).
+  template <size_t N, class T, class Code>
+  void walk(const std::array<T*, N>& columns, Code&& code) const {
+    std::array<int64_t, N> last{}, predicted;
+    const auto step = [&](size_t i, bool usePredictor) {
+      if (usePredictor)
+        predict(predictors_[i], columns, last, predicted);
+      else
+        predicted = last;
+      code(i, predicted);
+      for (size_t f = 0; f < N; ++f) last[f] = columns[f][i];
+    };
     if (allPresent_) {  // colours: every sample carries one, no presence to test
-      for (size_t i = 0; i < values.size(); ++i) {
-        code(i, predict(predictors_[i], values, last));
-        last = values[i];
-      }
+      for (size_t i = 0; i < predictors_.size(); ++i) step(i, true);
       return;
     }
-    for (const Step& s : steps_) {
-      code(size_t(s.sample), s.predicted ? predict(predictors_[s.sample], values, last) : last);
-      last = values[s.sample];
-    }
+    for (const Step& s : steps_) step(size_t(s.sample), s.predicted);
   }
+
+  /// One field: code(i, prediction) reads or writes values[i].
+  template <class Code>
+  void walk(std::vector<int64_t>& values, Code&& code) const {
+    walk(std::array<int64_t*, 1>{values.data()},
+         [&](size_t i, const std::array<int64_t, 1>& predicted) { code(i, predicted[0]); });
+  }
+
+  /// How many samples a walk visits, of how many.
+  size_t presentCount() const { return allPresent_ ? predictors_.size() : steps_.size(); }
+  size_t sampleCount() const { return predictors_.size(); }
 
  private:
   struct Step {
@@ -63,21 +81,30 @@ class SamplePrediction {
     return true;
   }
 
-  static int64_t predict(const Predictor& p, const std::vector<int64_t>& v, int64_t last) {
-    const auto at = [&](int k) { return v[p.from[size_t(k)]]; };
+  // One switch on the predictor for all N fields.
+  template <size_t N, class T>
+  static void predict(const Predictor& p, const std::array<T*, N>& columns,
+                      const std::array<int64_t, N>& last, std::array<int64_t, N>& out) {
+    const auto each = [&](auto&& value) {
+      for (size_t f = 0; f < N; ++f) {
+        const T* v = columns[f];
+        out[f] = value([&](int k) { return int64_t(v[p.from[size_t(k)]]); });
+      }
+    };
     switch (p.kind) {
       case Predictor::None:
-        return last;
+        out = last;
+        return;
       case Predictor::One:
-        return at(0);
+        return each([](auto at) { return at(0); });
       case Predictor::Mean2:
-        return (at(0) + at(1) + 1) >> 1;
+        return each([](auto at) { return (at(0) + at(1) + 1) >> 1; });
       case Predictor::Mean4:
-        return (at(0) + at(1) + at(2) + at(3) + 2) >> 2;
+        return each([](auto at) { return (at(0) + at(1) + at(2) + at(3) + 2) >> 2; });
       case Predictor::Median:
-        return median(at(0), at(1), at(2));
+        return each([](auto at) { return median(at(0), at(1), at(2)); });
     }
-    return last;
+    out = last;
   }
 
   // LOCO-I's edge-detecting predictor from the left, upper and upper-left.
