@@ -1,7 +1,6 @@
 #include "view/grid_draw_list.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "grid/cell_geometry.h"
 #include "grid/reconstruct.h"
@@ -30,28 +29,6 @@ CellRecord recordOf(const GridFrame& grid, const Cell& cell) {
 const grid::CheckerPattern* checkerOf(const grid::Sample& s, CheckerLookup checkers) {
   return s.texture >= 0 && size_t(s.texture) < checkers.size() ? checkers[size_t(s.texture)]
                                                                : nullptr;
-}
-
-// Whether a coordinate (in checks) lies further from its check's edges than
-// the blends of such coordinates can round: a margin that grows with its size.
-bool wellInside(float c) {
-  const float f = c - std::floor(c), margin = 1e-4f + 1e-5f * std::fabs(c);
-  return f > margin && 1 - f > margin;  // false for NaN and infinities
-}
-
-/// Whether the cell's corners, all of the top-left one's checker, lie well
-/// inside one check of it.
-bool inOneCheck(const GridFrame& grid, const Cell& cell, const grid::CheckerPattern& checker) {
-  const grid::Sample& first = grid.samples[cell.corners[grid::kTopLeft]];
-  const float u0 = std::floor(first.u * checker.checks), v0 = std::floor(first.v * checker.checks);
-  for (uint32_t corner : cell.corners) {
-    const grid::Sample& s = grid.samples[corner];
-    const float u = s.u * checker.checks, v = s.v * checker.checks;
-    if (s.texture != first.texture || std::floor(u) != u0 || std::floor(v) != v0 ||
-        !wellInside(u) || !wellInside(v))
-      return false;
-  }
-  return true;
 }
 
 /// The checker sample's colour under its own check: the texel times
@@ -129,7 +106,7 @@ void buildDrawList(const GridFrame& grid, CheckerLookup checkers, GridDrawList& 
     if (cell.fill == CellFill::Textured) {
       const grid::CheckerPattern* checker =
           checkerOf(grid.samples[cell.corners[grid::kTopLeft]], checkers);
-      if (checker && inOneCheck(grid, cell, *checker)) {
+      if (checker && grid::cellInOneCheck(grid, cell, checker->checks)) {
         // Its corners' colours under the check follow the samples' own.
         for (uint32_t& corner : c.corners) corner += uint32_t(grid.samples.size());
         c.fill = uint32_t(CellFill::Interpolate);

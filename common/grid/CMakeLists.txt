@@ -5,6 +5,7 @@ find_package(zstd REQUIRED CONFIG)
 add_library(paprsek_grid STATIC
   canonical_order.cpp
   cell_geometry.cpp
+  checker.cpp
   grid_codec.cpp
   reconstruct.cpp
   texture_bitmap.cpp

@@ -30,4 +30,11 @@ inline Rgb sampleChecker(const CheckerPattern& c, float u, float v) {
   return checkerEven(u, v, c.checks) ? c.even : c.odd;
 }
 
+/// Whether a textured cell's corners, all on the top-left one's texture,
+/// lie well inside one check of `checks` per unit. Every pixel of the cell
+/// then does too, whatever the rounding of its blends (its coordinates
+/// blend the corners' with positive weights, and the margin exceeds the
+/// rounding), so one texel serves the whole cell.
+bool cellInOneCheck(const GridFrame& grid, const Cell& cell, float checks);
+
 }  // namespace paprsek::grid

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstring>
 
+#include "grid/checker.h"
 #include "render/simd/lanes.h"
 
 #ifdef __AVX2__
@@ -106,6 +107,21 @@ void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::
   const float va = q.a.v * qa, vb = q.b.v * qb, vc = q.c.v * qc, vd = q.d.v * qd;
   const grid::Rgb modulate[4] = {q.a.modulate, q.b.modulate, q.c.modulate, q.d.modulate};
   const grid::Rgb add[4] = {q.a.add, q.b.add, q.c.add, q.d.add};
+  auto blendOf = [&](const grid::Rgb* c, const Weights& k, int a) PAPRSEK_SIMD_INLINE_LAMBDA {
+    return k.blend(component(c[0], a), component(c[1], a), component(c[2], a), component(c[3], a));
+  };
+  const CheckerTexture* checker = textures.checker(texture);
+  if (checker && grid::cellInOneCheck(g, cell, checker->checks())) {
+    // Every pixel in the corners' check: its colour is the texel.
+    const Color t = checker->sample({q.a.u, q.a.v});
+    fillGroups(g, box, image, [&](const Weights& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
+      auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
+        return V(t[a]) * blendOf(modulate, k, a) + blendOf(add, k, a);
+      };
+      return pixelWords(channel(0), channel(1), channel(2));
+    });
+    return;
+  }
   fillGroups(g, box, image, [&](const Weights& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
     const V w = k.blend(qa, qb, qc, qd);
     const V u = k.blend(ua, ub, uc, ud) / w;
@@ -114,13 +130,9 @@ void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::
     for (int i = 0; i < n; ++i) uv[i] = {u[i], v[i]};
     Color texel[L] = {};
     textures.sampleMany(texture, uv, n, texel);
-    auto blendOf = [&](const grid::Rgb* c, int a) PAPRSEK_SIMD_INLINE_LAMBDA {
-      return k.blend(component(c[0], a), component(c[1], a), component(c[2], a),
-                     component(c[3], a));
-    };
     auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
       const V t([&](int i) { return texel[i][a]; });
-      return t * blendOf(modulate, a) + blendOf(add, a);
+      return t * blendOf(modulate, k, a) + blendOf(add, k, a);
     };
     return pixelWords(channel(0), channel(1), channel(2));
   });

@@ -8,6 +8,7 @@ TextureTable::TextureTable(const Scene& scene) {
     if (!t || ids_.count(t)) continue;
     ids_.emplace(t, int32_t(textures_.size()));
     textures_.push_back(t);
+    checkers_.push_back(dynamic_cast<const CheckerTexture*>(t));
   }
 }
 

@@ -22,9 +22,12 @@ class TextureTable final : public grid::TextureSource {
   void sampleMany(int32_t id, const Vec2* uv, int n, Color* out) const;
   /// The textures by id.
   const std::vector<const Texture*>& textures() const { return textures_; }
+  /// The texture if it is a checker, else nullptr.
+  const CheckerTexture* checker(int32_t id) const { return checkers_[size_t(id)]; }
 
  private:
   std::vector<const Texture*> textures_;
+  std::vector<const CheckerTexture*> checkers_;  // by id
   std::unordered_map<const Texture*, int32_t> ids_;
 };
 

@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
+#include "grid/checker.h"
 #include "grid/grid_codec.h"
 #include "grid/texture_bitmap.h"
 #include "grid/zstd_frame.h"
@@ -57,6 +59,31 @@ TEST(TextureBake, CheckerTravelsAsItsFormula) {
     const Color want = checker.sample({u, v});
     EXPECT_EQ(grid::sampleBitmap(t, u, v), (grid::Rgb{want.x, want.y, want.z})) << u << "," << v;
   }
+}
+
+TEST(CheckerCells, OneCheckOnlyWellInsideIt) {
+  // One cell of four textured corners at (u, v).
+  const auto cellAt = [](std::array<std::pair<float, float>, 4> uv, int32_t otherTexture = 0) {
+    grid::GridFrame g;
+    for (size_t k = 0; k < 4; ++k) {
+      grid::Sample s;
+      s.texture = k == 3 ? otherTexture : 0;
+      s.u = uv[k].first, s.v = uv[k].second, s.depth = 1;
+      g.samples.push_back(s);
+    }
+    grid::Cell c{0, 0, 0, grid::CellFill::Textured, {0, 1, 2, 3}};
+    return grid::cellInOneCheck(g, c, 2);  // checks of half a unit
+  };
+  using P = std::pair<float, float>;
+  EXPECT_TRUE(cellAt({P{0.05f, 1.05f}, {0.45f, 1.05f}, {0.05f, 1.45f}, {0.45f, 1.45f}}));
+  EXPECT_TRUE(cellAt({P{-0.45f, -0.05f}, {-0.3f, -0.05f}, {-0.45f, -0.2f}, {-0.1f, -0.4f}}));
+  // Across an edge, near one, on another texture, or at no number.
+  EXPECT_FALSE(cellAt({P{0.05f, 1.05f}, {0.55f, 1.05f}, {0.05f, 1.45f}, {0.45f, 1.45f}}));
+  EXPECT_FALSE(cellAt({P{0.05f, 1.05f}, {0.49999f, 1.05f}, {0.05f, 1.45f}, {0.45f, 1.45f}}));
+  EXPECT_FALSE(cellAt({P{0.05f, 1.05f}, {0.45f, 1.05f}, {0.05f, 1.45f}, {0.45f, 1.45f}}, 1));
+  EXPECT_FALSE(cellAt({P{0.05f, 1.05f}, {0.45f, NAN}, {0.05f, 1.45f}, {0.45f, 1.45f}}));
+  // Far out a check is narrower than the margin the rounding needs.
+  EXPECT_FALSE(cellAt({P{3e6f, 1.05f}, {3e6f, 1.05f}, {3e6f, 1.45f}, {3e6f, 1.45f}}));
 }
 
 TEST(TextureBake, NonRepeatingTexturesClampTheUnitSquare) {
