@@ -1,6 +1,7 @@
 #include "render/subsample/cell_fill.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstring>
 
@@ -82,6 +83,37 @@ PAPRSEK_SIMD_INLINE void fillGroups(const grid::GridFrame& g, const grid::CellBo
 
 float component(const grid::Rgb& c, int a) { return a == 0 ? c.r : (a == 1 ? c.g : c.b); }
 
+/// A texel's channels at eight pixels.
+using Texels = std::array<V, 3>;
+
+/// The checker at eight points: grid::checkerEven's operations lane by lane,
+/// so the same texels as its sample().
+PAPRSEK_SIMD_INLINE Texels checkerTexels(const CheckerTexture& c, V u, V v) {
+  const V k(c.checks());
+  const V cu = stdx::floor(u * k), cv = stdx::floor(v * k);
+  const V pu = cu - 2.0f * stdx::floor(cu * 0.5f), pv = cv - 2.0f * stdx::floor(cv * 0.5f);
+  const auto odd = stdx::abs(pu - pv) == 1.0f;
+  const Color even = c.even(), oddColor = c.odd();
+  Texels t;
+  for (int a = 0; a < 3; ++a) {
+    t[size_t(a)] = V(even[a]);
+    where(odd, t[size_t(a)]) = V(oddColor[a]);
+  }
+  return t;
+}
+
+/// Any other texture at the first `n` of eight points, through sampleMany.
+PAPRSEK_SIMD_INLINE Texels sampledTexels(const TextureTable& textures, int32_t texture, V u, V v,
+                                         int n) {
+  Vec2 uv[L];
+  for (int i = 0; i < n; ++i) uv[i] = {u[i], v[i]};
+  Color texel[L] = {};
+  textures.sampleMany(texture, uv, n, texel);
+  Texels t;
+  for (int a = 0; a < 3; ++a) t[size_t(a)] = V([&](int i) { return texel[i][a]; });
+  return t;
+}
+
 }  // namespace
 
 void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
@@ -126,13 +158,10 @@ void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::
     const V w = k.blend(qa, qb, qc, qd);
     const V u = k.blend(ua, ub, uc, ud) / w;
     const V v = k.blend(va, vb, vc, vd) / w;
-    Vec2 uv[L];
-    for (int i = 0; i < n; ++i) uv[i] = {u[i], v[i]};
-    Color texel[L] = {};
-    textures.sampleMany(texture, uv, n, texel);
+    const Texels t =
+        checker ? checkerTexels(*checker, u, v) : sampledTexels(textures, texture, u, v, n);
     auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
-      const V t([&](int i) { return texel[i][a]; });
-      return t * blendOf(modulate, k, a) + blendOf(add, k, a);
+      return t[size_t(a)] * blendOf(modulate, k, a) + blendOf(add, k, a);
     };
     return pixelWords(channel(0), channel(1), channel(2));
   });
