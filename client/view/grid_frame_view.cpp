@@ -64,21 +64,26 @@ void GridFrameView::present(const ReceivedFrame& frame, FrameCost& cost) {
   }
   cost.decodeMs = frame.decodeMs + msSince(start);
   start = Clock::now();
-  textures_.listCheckers(frame.info.sceneIndex, checkers_);
-  buildDrawList(*grid, checkers_, list_);
-  cells_.upload(list_);
   grid_ = std::move(grid);
   scene_ = frame.info.sceneIndex;
   frameWidth_ = frame.info.width, frameHeight_ = frame.info.height;
-  cellsDue_ = outlinesDue_ = true;
+  uploadCells();
+  outlinesDue_ = true;
   cost.uploadMs = msSince(start);
+}
+
+void GridFrameView::uploadCells() {
+  textures_.listCheckers(scene_, checkers_);
+  buildDrawList(*grid_, checkers_, list_);
+  cells_.upload(list_);
+  cellsDue_ = true;
 }
 
 void GridFrameView::showGridLines(bool on) { gridLines_ = on; }
 
 void GridFrameView::setTexture(uint16_t scene, int32_t id, const grid::TextureBitmap& bitmap) {
   textures_.upload(scene, id, bitmap);
-  cellsDue_ = grid_ != nullptr;  // the shown frame may use it
+  if (grid_ && scene == scene_) uploadCells();  // the shown frame may use it
 }
 
 void GridFrameView::keepTextures(uint16_t scene, int32_t count) {

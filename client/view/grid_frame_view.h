@@ -47,6 +47,9 @@ class GridFrameView final : public FrameView {
  private:
   std::shared_ptr<const grid::GridFrame> gridOf(const ReceivedFrame& frame) const;
   void check(const ReceivedFrame& frame, const grid::GridFrame& grid) const;
+  /// The shown grid's cells and samples to the GPU, with its scene's
+  /// textures as they are now.
+  void uploadCells();
   void renderCells();
   void showTraced(const ViewportRect& r);
 
@@ -55,7 +58,7 @@ class GridFrameView final : public FrameView {
   OffscreenTarget target_;
   GridTextures textures_;
   GridDrawList list_;
-  std::vector<const grid::CheckerPattern*> checkers_;  // the shown scene's, by id
+  std::vector<const grid::CheckerPattern*> checkers_;  // uploadCells's scratch
   std::vector<OutlineRect> rects_;
   std::shared_ptr<const grid::GridFrame> grid_;  // the frame shown
   uint16_t scene_ = 0;

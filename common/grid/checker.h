@@ -23,7 +23,7 @@ struct CheckerPattern {
 inline bool checkerEven(float u, float v, float checks) {
   const float cu = std::floor(u * checks), cv = std::floor(v * checks);
   const float pu = cu - 2.0f * std::floor(cu * 0.5f), pv = cv - 2.0f * std::floor(cv * 0.5f);
-  return !(std::fabs(pu - pv) == 1.0f);
+  return std::fabs(pu - pv) != 1.0f;  // a NaN differs from 1 too
 }
 
 inline Rgb sampleChecker(const CheckerPattern& c, float u, float v) {
