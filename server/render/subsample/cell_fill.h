@@ -17,7 +17,9 @@ void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const gri
                      uint8_t* image);
 
 /// A Textured cell: the texture sampled at the interpolated coordinates,
-/// times the interpolated modulating colour, plus the additive one.
+/// times the interpolated modulating colour, plus the additive one. A
+/// checker is evaluated on eight pixels at once, and a checker cell lying
+/// in one check (grid::cellInOneCheck) takes that check's texel throughout.
 void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
                   const TextureTable& textures, uint8_t* image);
 
