@@ -10,10 +10,6 @@
 namespace paprsek {
 namespace {
 
-constexpr int kLanes = kNativeLanes;
-using Lanes = vfloat<kLanes>;
-using IntLanes = vint<kLanes>;
-
 int wrapIndex(int i, int n) {
   // The samplers' indices lie within one period of [0, n) (their
   // coordinates are reduced first): no division for those.
@@ -73,38 +69,46 @@ Color ImageTexture::sample(Vec2 uv) const {
 namespace {
 
 /// reduce(), lane by lane.
-Lanes reduceLanes(Lanes t, WrapMode wrap) {
+template <int N>
+vfloat<N> reduceLanes(vfloat<N> t, WrapMode wrap) {
   where(!stdx::isfinite(t), t) = 0.0f;
-  return wrap == WrapMode::Repeat ? t - stdx::floor(t) : vclamp(t, Lanes(0.0f), Lanes(1.0f));
+  return wrap == WrapMode::Repeat ? t - stdx::floor(t)
+                                  : vclamp(t, vfloat<N>(0.0f), vfloat<N>(1.0f));
 }
 
 /// Texel index i (and i + 1) for coordinates reduced to [0, 1]: they lie
 /// in [-1, n], where texel() wraps or clamps them.
-IntLanes wrapLanes(IntLanes i, int n, WrapMode wrap) {
-  if (wrap == WrapMode::Clamp) return stdx::clamp(i, IntLanes(0), IntLanes(n - 1));
+template <int N>
+vint<N> wrapLanes(vint<N> i, int n, WrapMode wrap) {
+  if (wrap == WrapMode::Clamp) return stdx::clamp(i, vint<N>(0), vint<N>(n - 1));
   where(i < 0, i) += n;
   where(i >= n, i) -= n;
   return i;
 }
 
 /// One channel (at `shift`) of the words, as kByteToUnit gives it.
-Lanes channel(const IntLanes& words, int shift) {
-  return stdx::static_simd_cast<Lanes>((words >> shift) & 0xff) / 255.0f;
+template <int N>
+vfloat<N> channel(const vint<N>& words, int shift) {
+  return stdx::static_simd_cast<vfloat<N>>((words >> shift) & 0xff) / 255.0f;
 }
 
 }  // namespace
 
+template <int N>
 void ImageTexture::sampleLanes(const Vec2* uv, Color* out) const {
+  using Lanes = vfloat<N>;
+  using IntLanes = vint<N>;
   const int w = image_->width, h = image_->height;
-  float us[kLanes], vs[kLanes];
-  for (int k = 0; k < kLanes; ++k) us[k] = uv[k].x, vs[k] = uv[k].y;
-  const Lanes x = reduceLanes(Lanes(us, stdx::element_aligned), wrap_) * float(w) - 0.5f;
-  const Lanes y = reduceLanes(Lanes(vs, stdx::element_aligned), wrap_) * float(h) - 0.5f;
+  float us[N], vs[N];
+  for (int k = 0; k < N; ++k) us[k] = uv[k].x, vs[k] = uv[k].y;
+  const Lanes x = reduceLanes<N>(Lanes(us, stdx::element_aligned), wrap_) * float(w) - 0.5f;
+  const Lanes y = reduceLanes<N>(Lanes(vs, stdx::element_aligned), wrap_) * float(h) - 0.5f;
   const Lanes x0 = stdx::floor(x), y0 = stdx::floor(y);
   const Lanes fx = x - x0, fy = y - y0;
   const IntLanes i = stdx::static_simd_cast<IntLanes>(x0), j = stdx::static_simd_cast<IntLanes>(y0);
-  const IntLanes i0 = wrapLanes(i, w, wrap_), i1 = wrapLanes(i + 1, w, wrap_);
-  const IntLanes r0 = wrapLanes(j, h, wrap_) * w, r1 = wrapLanes(j + 1, h, wrap_) * w;
+  const IntLanes i0 = wrapLanes<N>(i, w, wrap_), i1 = wrapLanes<N>(IntLanes(i + 1), w, wrap_);
+  const IntLanes r0 = wrapLanes<N>(j, h, wrap_) * w,
+                 r1 = wrapLanes<N>(IntLanes(j + 1), h, wrap_) * w;
   // The four texels' words, gathered lane by lane.
   const uint32_t* texels = words_.data();
   const IntLanes ids[4] = {r0 + i0, r0 + i1, r1 + i0, r1 + i1};
@@ -114,19 +118,23 @@ void ImageTexture::sampleLanes(const Vec2* uv, Color* out) const {
   Lanes result[3];
   for (int c = 0; c < 3; ++c) {
     const int shift = 8 * c;
-    const Lanes t00 = channel(words[0], shift), t10 = channel(words[1], shift);
-    const Lanes t01 = channel(words[2], shift), t11 = channel(words[3], shift);
+    const Lanes t00 = channel<N>(words[0], shift), t10 = channel<N>(words[1], shift);
+    const Lanes t01 = channel<N>(words[2], shift), t11 = channel<N>(words[3], shift);
     // lerp(lerp(t00, t10, fx), lerp(t01, t11, fx), fy), as sample() rounds it.
     const Lanes bottom = t00 + (t10 - t00) * fx, top = t01 + (t11 - t01) * fx;
     result[c] = bottom + (top - bottom) * fy;
   }
-  for (int k = 0; k < kLanes; ++k) out[k] = {result[0][k], result[1][k], result[2][k]};
+  for (int k = 0; k < N; ++k) out[k] = {result[0][k], result[1][k], result[2][k]};
 }
 
 void ImageTexture::sampleMany(const Vec2* uv, int n, Color* out) const {
   int k = 0;
-  if (filter_ == Filter::Bilinear)
-    for (; k + kLanes <= n; k += kLanes) sampleLanes(uv + k, out + k);
+  if (filter_ == Filter::Bilinear) {
+    // The packets' widths, and the renderer's fill's eight pixels.
+    for (; k + kNativeLanes <= n; k += kNativeLanes) sampleLanes<kNativeLanes>(uv + k, out + k);
+    if constexpr (kNativeLanes > 8)
+      for (; k + 8 <= n; k += 8) sampleLanes<8>(uv + k, out + k);
+  }
   for (; k < n; ++k) out[k] = sample(uv[k]);
 }
 

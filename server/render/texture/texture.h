@@ -50,7 +50,8 @@ class ImageTexture final : public Texture {
 
  private:
   Color texel(int i, int j) const;  // j counted from the bottom row, wrapped or clamped
-  /// sample() at kLanes points at once, bilinear filter only.
+  /// sample() at N points at once, bilinear filter only.
+  template <int N>
   void sampleLanes(const Vec2* uv, Color* out) const;
   std::shared_ptr<const Image8> image_;
   WrapMode wrap_;
