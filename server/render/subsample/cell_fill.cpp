@@ -15,7 +15,13 @@
 namespace paprsek {
 namespace {
 
+// Pixels of a row filled at once: a register of floats (sixteen with
+// AVX-512, where a 1280x720 frame's 80x60 cells are sixteen pixels wide).
+#if defined(__AVX512F__) && defined(__AVX512BW__)
+constexpr int L = 16;
+#else
 constexpr int L = 8;
+#endif
 using V = vfloat<L>;
 using I = vint<L>;
 
@@ -24,9 +30,21 @@ using I = vint<L>;
 /// are filled at the same time.
 PAPRSEK_SIMD_INLINE void storePixels(uint8_t* p, const uint32_t* words, int n) {
   static_assert(std::endian::native == std::endian::little, "r is the word's first byte");
+#if defined(__AVX512F__) && defined(__AVX512BW__)
+  if (n == 16) {  // packed in a register: 48 bytes in one masked store
+    const __m512i w = _mm512_load_si512(words);
+    const __m512i bytes =
+        _mm512_shuffle_epi8(w, _mm512_broadcast_i32x4(_mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12,
+                                                                    13, 14, -1, -1, -1, -1)));
+    const __m512i packed = _mm512_permutexvar_epi32(
+        _mm512_setr_epi32(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 3, 7, 11, 15), bytes);
+    _mm512_mask_storeu_epi32(p, 0x0fff, packed);
+    return;
+  }
+#endif
 #ifdef __AVX2__
-  if (n == L) {  // packed in registers: 24 bytes in two stores
-    const __m256i w = _mm256_load_si256(reinterpret_cast<const __m256i*>(words));
+  if (n == 8) {  // packed in registers: 24 bytes in two stores
+    const __m256i w = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(words));
     const __m256i bytes = _mm256_shuffle_epi8(
         w, _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,  //
                             0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1));
@@ -42,7 +60,7 @@ PAPRSEK_SIMD_INLINE void storePixels(uint8_t* p, const uint32_t* words, int n) {
   std::memcpy(p, &words[n - 1], 3);
 }
 
-/// The bilinear weights of the four corners at eight pixel centres.
+/// The bilinear weights of the four corners at L pixel centres.
 struct Weights {
   V tl, tr, bl, br;
   PAPRSEK_SIMD_INLINE V blend(float a, float b, float c, float d) const {
@@ -60,7 +78,7 @@ PAPRSEK_SIMD_INLINE I pixelWords(V r, V g, V b) {
   return channelBytes(r) | channelBytes(g) << 8 | channelBytes(b) << 16;
 }
 
-/// Calls pixels(weights, n) for each group of up to eight pixels of a row
+/// Calls pixels(weights, n) for each group of up to L pixels of a row
 /// of the cell and stores the words it returns. Column groups outside,
 /// rows inside: a group's weights across are the same on every row.
 template <class PixelsFn>
@@ -74,7 +92,7 @@ PAPRSEK_SIMD_INLINE void fillGroups(const grid::GridFrame& g, const grid::CellBo
     for (int y = box.rows.begin; y < box.rows.end; ++y) {
       const float fy = (float(y) + 0.5f - box.y0) / h, gy = 1 - fy;
       const I rgb = pixels(Weights{gx * gy, fx * gy, gx * fy, fx * fy}, n);
-      alignas(32) uint32_t words[L];
+      alignas(64) uint32_t words[L];
       rgb.copy_to(reinterpret_cast<int32_t*>(words), stdx::element_aligned);
       storePixels(image + (size_t(y) * size_t(g.width) + size_t(x0)) * 3, words, n);
     }
@@ -83,10 +101,10 @@ PAPRSEK_SIMD_INLINE void fillGroups(const grid::GridFrame& g, const grid::CellBo
 
 float component(const grid::Rgb& c, int a) { return a == 0 ? c.r : (a == 1 ? c.g : c.b); }
 
-/// A texel's channels at eight pixels.
+/// A texel's channels at L pixels.
 using Texels = std::array<V, 3>;
 
-/// The checker at eight points: grid::checkerEven's operations lane by lane,
+/// The checker at L points: grid::checkerEven's operations lane by lane,
 /// so the same texels as its sample().
 PAPRSEK_SIMD_INLINE Texels checkerTexels(const CheckerTexture& c, V u, V v) {
   const V k(c.checks());
@@ -102,7 +120,7 @@ PAPRSEK_SIMD_INLINE Texels checkerTexels(const CheckerTexture& c, V u, V v) {
   return t;
 }
 
-/// Any other texture at the first `n` of eight points, through sampleMany.
+/// Any other texture at the first `n` of L points, through sampleMany.
 PAPRSEK_SIMD_INLINE Texels sampledTexels(const TextureTable& textures, int32_t texture, V u, V v,
                                          int n) {
   Vec2 uv[L];

@@ -1,8 +1,8 @@
 #pragma once
 // The renderer's own fill of interpolated and textured cells: the grid's
-// reconstruction rule (common/grid/reconstruct.cpp), eight pixels of a row
-// at a time with the very same operations in the same order, so the bytes
-// equal those of every other reconstruction.
+// reconstruction rule (common/grid/reconstruct.cpp), a register's width of
+// a row's pixels (8 or 16) at a time with the very same operations in the
+// same order, so the bytes equal those of every other reconstruction.
 
 #include <cstdint>
 
@@ -18,7 +18,7 @@ void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const gri
 
 /// A Textured cell: the texture sampled at the interpolated coordinates,
 /// times the interpolated modulating colour, plus the additive one. A
-/// checker is evaluated on eight pixels at once, and a checker cell lying
+/// checker is evaluated on those pixels at once, and a checker cell lying
 /// in one check (grid::cellInOneCheck) takes that check's texel throughout.
 void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::CellBox& box,
                   const TextureTable& textures, uint8_t* image);
