@@ -22,8 +22,6 @@ constexpr int L = 16;
 #else
 constexpr int L = 8;
 #endif
-using V = vfloat<L>;
-using I = vint<L>;
 
 /// Stores `n` pixels given as words (r in the low byte, then g, b) as RGB
 /// bytes at `p`, touching no byte beyond them: cells next to each other
@@ -60,59 +58,77 @@ PAPRSEK_SIMD_INLINE void storePixels(uint8_t* p, const uint32_t* words, int n) {
   std::memcpy(p, &words[n - 1], 3);
 }
 
-/// The bilinear weights of the four corners at L pixel centres.
+/// The bilinear weights of the four corners at W pixel centres.
+template <int W>
 struct Weights {
-  V tl, tr, bl, br;
-  PAPRSEK_SIMD_INLINE V blend(float a, float b, float c, float d) const {
+  vfloat<W> tl, tr, bl, br;
+  PAPRSEK_SIMD_INLINE vfloat<W> blend(float a, float b, float c, float d) const {
     return a * tl + b * tr + c * bl + d * br;
   }
 };
 
 /// channelByte: vmax and vmin give their second operand for a NaN, so a
 /// NaN becomes 0.
-PAPRSEK_SIMD_INLINE I channelBytes(V v) {
-  return stdx::static_simd_cast<I>(vmin(vmax(v, V(0.0f)), V(1.0f)) * 255.0f + 0.5f);
+template <class V>
+PAPRSEK_SIMD_INLINE auto channelBytes(V v) {
+  return stdx::static_simd_cast<stdx::rebind_simd_t<int32_t, V>>(
+      vmin(vmax(v, V(0.0f)), V(1.0f)) * 255.0f + 0.5f);
 }
 
-PAPRSEK_SIMD_INLINE I pixelWords(V r, V g, V b) {
+template <class V>
+PAPRSEK_SIMD_INLINE auto pixelWords(V r, V g, V b) {
   return channelBytes(r) | channelBytes(g) << 8 | channelBytes(b) << 16;
 }
 
-/// Calls pixels(weights, n) for each group of up to L pixels of a row
+/// Calls pixels(weights, n) for each group of up to W pixels of a row
 /// of the cell and stores the words it returns. Column groups outside,
 /// rows inside: a group's weights across are the same on every row.
-template <class PixelsFn>
+template <int W, class PixelsFn>
 PAPRSEK_SIMD_INLINE void fillGroups(const grid::GridFrame& g, const grid::CellBox& box,
                                     uint8_t* image, PixelsFn&& pixels) {
+  using V = vfloat<W>;
   const float w = box.x1 - box.x0, h = box.y1 - box.y0;
   const V lane([](int i) { return float(i); });
-  for (int x0 = box.columns.begin; x0 < box.columns.end; x0 += L) {
+  for (int x0 = box.columns.begin; x0 < box.columns.end; x0 += W) {
     const V fx = (lane + float(x0) + 0.5f - box.x0) / w, gx = 1.0f - fx;
-    const int n = std::min(L, box.columns.end - x0);
+    const int n = std::min(W, box.columns.end - x0);
     for (int y = box.rows.begin; y < box.rows.end; ++y) {
       const float fy = (float(y) + 0.5f - box.y0) / h, gy = 1 - fy;
-      const I rgb = pixels(Weights{gx * gy, fx * gy, gx * fy, fx * fy}, n);
-      alignas(64) uint32_t words[L];
+      const auto rgb = pixels(Weights<W>{gx * gy, fx * gy, gx * fy, fx * fy}, n);
+      alignas(64) uint32_t words[W];
       rgb.copy_to(reinterpret_cast<int32_t*>(words), stdx::element_aligned);
       storePixels(image + (size_t(y) * size_t(g.width) + size_t(x0)) * 3, words, n);
     }
   }
 }
 
+/// Runs fill.template operator()<W>() with the group width that suits the
+/// cell: eight pixels for a cell that narrow (80x60 cells at 640x480), a
+/// register's width (L) otherwise.
+template <class Fill>
+PAPRSEK_SIMD_INLINE void withGroupWidth(const grid::CellBox& box, Fill&& fill) {
+  if (L > 8 && box.columns.end - box.columns.begin <= 8)
+    fill.template operator()<8>();
+  else
+    fill.template operator()<L>();
+}
+
 float component(const grid::Rgb& c, int a) { return a == 0 ? c.r : (a == 1 ? c.g : c.b); }
 
-/// A texel's channels at L pixels.
+/// A texel's channels at a group's pixels.
+template <class V>
 using Texels = std::array<V, 3>;
 
-/// The checker at L points: grid::checkerEven's operations lane by lane,
-/// so the same texels as its sample().
-PAPRSEK_SIMD_INLINE Texels checkerTexels(const CheckerTexture& c, V u, V v) {
+/// The checker at a group's points: grid::checkerEven's operations lane by
+/// lane, so the same texels as its sample().
+template <class V>
+PAPRSEK_SIMD_INLINE Texels<V> checkerTexels(const CheckerTexture& c, V u, V v) {
   const V k(c.checks());
   const V cu = stdx::floor(u * k), cv = stdx::floor(v * k);
   const V pu = cu - 2.0f * stdx::floor(cu * 0.5f), pv = cv - 2.0f * stdx::floor(cv * 0.5f);
   const auto odd = stdx::abs(pu - pv) == 1.0f;
   const Color even = c.even(), oddColor = c.odd();
-  Texels t;
+  Texels<V> t;
   for (int a = 0; a < 3; ++a) {
     t[size_t(a)] = V(even[a]);
     where(odd, t[size_t(a)]) = V(oddColor[a]);
@@ -120,14 +136,16 @@ PAPRSEK_SIMD_INLINE Texels checkerTexels(const CheckerTexture& c, V u, V v) {
   return t;
 }
 
-/// Any other texture at the first `n` of L points, through sampleMany.
-PAPRSEK_SIMD_INLINE Texels sampledTexels(const TextureTable& textures, int32_t texture, V u, V v,
-                                         int n) {
-  Vec2 uv[L];
+/// Any other texture at the first `n` of a group's points, through sampleMany.
+template <class V>
+PAPRSEK_SIMD_INLINE Texels<V> sampledTexels(const TextureTable& textures, int32_t texture, V u, V v,
+                                            int n) {
+  constexpr int W = int(V::size());
+  Vec2 uv[W];
   for (int i = 0; i < n; ++i) uv[i] = {u[i], v[i]};
-  Color texel[L] = {};
+  Color texel[W] = {};
   textures.sampleMany(texture, uv, n, texel);
-  Texels t;
+  Texels<V> t;
   for (int a = 0; a < 3; ++a) t[size_t(a)] = V([&](int i) { return texel[i][a]; });
   return t;
 }
@@ -140,9 +158,11 @@ void interpolateCell(const grid::GridFrame& g, const grid::Cell& cell, const gri
   // would load them again, since the image's bytes may alias anything.
   const grid::CellCorners q(g, cell);
   const grid::Rgb a = q.a.color, b = q.b.color, c = q.c.color, d = q.d.color;
-  fillGroups(g, box, image, [&](const Weights& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
-    return pixelWords(k.blend(a.r, b.r, c.r, d.r), k.blend(a.g, b.g, c.g, d.g),
-                      k.blend(a.b, b.b, c.b, d.b));
+  withGroupWidth(box, [&]<int W>() PAPRSEK_SIMD_INLINE_LAMBDA {
+    fillGroups<W>(g, box, image, [&](const Weights<W>& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
+      return pixelWords(k.blend(a.r, b.r, c.r, d.r), k.blend(a.g, b.g, c.g, d.g),
+                        k.blend(a.b, b.b, c.b, d.b));
+    });
   });
 }
 
@@ -157,31 +177,35 @@ void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::
   const float va = q.a.v * qa, vb = q.b.v * qb, vc = q.c.v * qc, vd = q.d.v * qd;
   const grid::Rgb modulate[4] = {q.a.modulate, q.b.modulate, q.c.modulate, q.d.modulate};
   const grid::Rgb add[4] = {q.a.add, q.b.add, q.c.add, q.d.add};
-  auto blendOf = [&](const grid::Rgb* c, const Weights& k, int a) PAPRSEK_SIMD_INLINE_LAMBDA {
+  auto blendOf = [&](const grid::Rgb* c, const auto& k, int a) PAPRSEK_SIMD_INLINE_LAMBDA {
     return k.blend(component(c[0], a), component(c[1], a), component(c[2], a), component(c[3], a));
   };
   const CheckerTexture* checker = textures.checker(texture);
   if (checker && grid::cellInOneCheck(g, cell, checker->checks())) {
     // Every pixel in the corners' check: its colour is the texel.
     const Color t = checker->sample({q.a.u, q.a.v});
-    fillGroups(g, box, image, [&](const Weights& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
-      auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
-        return V(t[a]) * blendOf(modulate, k, a) + blendOf(add, k, a);
-      };
-      return pixelWords(channel(0), channel(1), channel(2));
+    withGroupWidth(box, [&]<int W>() PAPRSEK_SIMD_INLINE_LAMBDA {
+      fillGroups<W>(g, box, image, [&](const Weights<W>& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
+        auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
+          return vfloat<W>(t[a]) * blendOf(modulate, k, a) + blendOf(add, k, a);
+        };
+        return pixelWords(channel(0), channel(1), channel(2));
+      });
     });
     return;
   }
-  fillGroups(g, box, image, [&](const Weights& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
-    const V w = k.blend(qa, qb, qc, qd);
-    const V u = k.blend(ua, ub, uc, ud) / w;
-    const V v = k.blend(va, vb, vc, vd) / w;
-    const Texels t =
-        checker ? checkerTexels(*checker, u, v) : sampledTexels(textures, texture, u, v, n);
-    auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
-      return t[size_t(a)] * blendOf(modulate, k, a) + blendOf(add, k, a);
-    };
-    return pixelWords(channel(0), channel(1), channel(2));
+  withGroupWidth(box, [&]<int W>() PAPRSEK_SIMD_INLINE_LAMBDA {
+    fillGroups<W>(g, box, image, [&](const Weights<W>& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
+      const vfloat<W> w = k.blend(qa, qb, qc, qd);
+      const vfloat<W> u = k.blend(ua, ub, uc, ud) / w;
+      const vfloat<W> v = k.blend(va, vb, vc, vd) / w;
+      const Texels<vfloat<W>> t =
+          checker ? checkerTexels(*checker, u, v) : sampledTexels(textures, texture, u, v, n);
+      auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
+        return t[size_t(a)] * blendOf(modulate, k, a) + blendOf(add, k, a);
+      };
+      return pixelWords(channel(0), channel(1), channel(2));
+    });
   });
 }
 
