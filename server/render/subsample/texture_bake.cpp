@@ -17,21 +17,17 @@ grid::TextureBitmap fromChecker(const CheckerTexture& t) {
   return grid::checkerTexture({rgbOf(t.even()), rgbOf(t.odd()), t.checks()});
 }
 
+// Over the unit square, its edge texels clamped beyond it.
 grid::TextureBitmap bakeProcedural(const Texture& t, int side) {
-  const float period = t.period();
-  grid::TextureBitmap b{side,
-                        side,
-                        period > 0,
-                        period > 0 ? period : 1.0f,
-                        std::vector<uint8_t>(size_t(side) * size_t(side) * 3),
-                        {}};
+  grid::TextureBitmap b{
+      side, side, false, 1.0f, std::vector<uint8_t>(size_t(side) * size_t(side) * 3), {}};
   // Texel (i, j), j from the bottom, is row side - 1 - j of the bitmap.
   // The renderer's own pool type, so sanitizer builds get their back end.
   makeThreadPool(0)->parallelFor(size_t(side), [&](size_t row) {
-    const float v = (float(side - 1 - int(row)) + 0.5f) / float(side) * b.period;
+    const float v = (float(side - 1 - int(row)) + 0.5f) / float(side);
     uint8_t* out = &b.rgb[row * size_t(side) * 3];
     for (int i = 0; i < side; ++i, out += 3)
-      storeColor(out, t.sample({(float(i) + 0.5f) / float(side) * b.period, v}));
+      storeColor(out, t.sample({(float(i) + 0.5f) / float(side), v}));
   });
   return b;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // A scene's textures as the grid's receivers sample them (docs/GRID.md,
 // "Textures"): image textures as they are, a checker by its formula, other
-// procedural ones baked at texel centres over the unit square with the
-// edges clamped, or over one period of texture space when they repeat.
+// procedural ones (marble, wood) baked at texel centres over the unit
+// square with the edges clamped.
 
 #include <vector>
 

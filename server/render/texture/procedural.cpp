@@ -87,9 +87,6 @@ float turbulence(Vec2 p, int octaves, uint32_t seed) {
 
 CheckerTexture::CheckerTexture(Color a, Color b, float checks) : a_(a), b_(b), checks_(checks) {}
 
-// Two checks along u (or v) shift both floors by two: the same parity.
-float CheckerTexture::period() const { return checks_ > 0 ? 2.0f / checks_ : 0.0f; }
-
 Color CheckerTexture::sample(Vec2 uv) const {
   return grid::checkerEven(uv.x, uv.y, checks_) ? a_ : b_;
 }

@@ -22,10 +22,6 @@ class Texture {
   virtual void sampleMany(const Vec2* uv, int n, Color* out) const {
     for (int i = 0; i < n; ++i) out[i] = sample(uv[i]);
   }
-  /// The smallest p > 0 with sample(uv) == sample(uv + (p, 0)) ==
-  /// sample(uv + (0, p)) everywhere, or 0 when the texture does not repeat:
-  /// how much texture space a baked bitmap of it must cover to repeat.
-  virtual float period() const { return 0.0f; }
 };
 
 /// Texture::sampleMany of a final texture: its own sample() at each point,
@@ -68,7 +64,6 @@ class CheckerTexture final : public Texture {
   CheckerTexture(Color a, Color b, float checks);
   Color sample(Vec2 uv) const override;
   void sampleMany(const Vec2* uv, int n, Color* out) const override;
-  float period() const override;
   Color even() const { return a_; }
   Color odd() const { return b_; }
   float checks() const { return checks_; }
