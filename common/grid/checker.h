@@ -16,15 +16,22 @@ struct CheckerPattern {
   bool operator==(const CheckerPattern&) const = default;
 };
 
-/// Whether (u, v) lies in an even check: floor(u k) and floor(v k) of the
-/// same parity, in float arithmetic as a GPU has it. The parity of an
-/// integral float x is x - 2 floor(x / 2), exact at any size (every float
-/// from 2^24 on is even); a non-finite coordinate gives an even check.
-inline bool checkerEven(float u, float v, float checks) {
-  const float cu = std::floor(u * checks), cv = std::floor(v * checks);
-  const float pu = cu - 2.0f * std::floor(cu * 0.5f), pv = cv - 2.0f * std::floor(cv * 0.5f);
-  return std::fabs(pu - pv) != 1.0f;  // a NaN differs from 1 too
+/// Whether (u, v) lies in an odd check: floor(u k) and floor(v k) of
+/// different parities, in float arithmetic as a GPU has it. The parity of
+/// an integral float x is x - 2 floor(x / 2), exact at any size (every
+/// float from 2^24 on is even); a non-finite coordinate gives an even check
+/// (a NaN never equals 1). For a float, or lane by lane for a SIMD vector
+/// of floats (whose floor and abs argument-dependent lookup finds): a bool
+/// or a mask. Always inlined: the per-pixel fills call it.
+template <class F>
+[[gnu::always_inline]] inline auto checkerOdd(F u, F v, float checks) {
+  using std::abs, std::floor;
+  const F cu = floor(u * checks), cv = floor(v * checks);
+  const F pu = cu - 2.0f * floor(cu * 0.5f), pv = cv - 2.0f * floor(cv * 0.5f);
+  return abs(pu - pv) == 1.0f;
 }
+
+inline bool checkerEven(float u, float v, float checks) { return !checkerOdd(u, v, checks); }
 
 inline Rgb sampleChecker(const CheckerPattern& c, float u, float v) {
   return checkerEven(u, v, c.checks) ? c.even : c.odd;

@@ -119,14 +119,11 @@ float component(const grid::Rgb& c, int a) { return a == 0 ? c.r : (a == 1 ? c.g
 template <class V>
 using Texels = std::array<V, 3>;
 
-/// The checker at a group's points: grid::checkerEven's operations lane by
-/// lane, so the same texels as its sample().
+/// The checker at a group's points, its formula lane by lane: the same
+/// texels as its sample().
 template <class V>
 PAPRSEK_SIMD_INLINE Texels<V> checkerTexels(const CheckerTexture& c, V u, V v) {
-  const V k(c.checks());
-  const V cu = stdx::floor(u * k), cv = stdx::floor(v * k);
-  const V pu = cu - 2.0f * stdx::floor(cu * 0.5f), pv = cv - 2.0f * stdx::floor(cv * 0.5f);
-  const auto odd = stdx::abs(pu - pv) == 1.0f;
+  const auto odd = grid::checkerOdd(u, v, c.checks());
   const Color even = c.even(), oddColor = c.odd();
   Texels<V> t;
   for (int a = 0; a < 3; ++a) {
@@ -181,26 +178,19 @@ void texturedCell(const grid::GridFrame& g, const grid::Cell& cell, const grid::
     return k.blend(component(c[0], a), component(c[1], a), component(c[2], a), component(c[3], a));
   };
   const CheckerTexture* checker = textures.checker(texture);
-  if (checker && grid::cellInOneCheck(g, cell, checker->checks())) {
-    // Every pixel in the corners' check: its colour is the texel.
-    const Color t = checker->sample({q.a.u, q.a.v});
-    withGroupWidth(box, [&]<int W>() PAPRSEK_SIMD_INLINE_LAMBDA {
-      fillGroups<W>(g, box, image, [&](const Weights<W>& k, int) PAPRSEK_SIMD_INLINE_LAMBDA {
-        auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
-          return vfloat<W>(t[a]) * blendOf(modulate, k, a) + blendOf(add, k, a);
-        };
-        return pixelWords(channel(0), channel(1), channel(2));
-      });
-    });
-    return;
-  }
+  // A checker cell in one check: every pixel's texel is that check's.
+  const bool oneCheck = checker && grid::cellInOneCheck(g, cell, checker->checks());
+  const Color oneTexel = oneCheck ? checker->sample({q.a.u, q.a.v}) : Color{};
   withGroupWidth(box, [&]<int W>() PAPRSEK_SIMD_INLINE_LAMBDA {
+    using V = vfloat<W>;
     fillGroups<W>(g, box, image, [&](const Weights<W>& k, int n) PAPRSEK_SIMD_INLINE_LAMBDA {
-      const vfloat<W> w = k.blend(qa, qb, qc, qd);
-      const vfloat<W> u = k.blend(ua, ub, uc, ud) / w;
-      const vfloat<W> v = k.blend(va, vb, vc, vd) / w;
-      const Texels<vfloat<W>> t =
-          checker ? checkerTexels(*checker, u, v) : sampledTexels(textures, texture, u, v, n);
+      const auto texels = [&]() PAPRSEK_SIMD_INLINE_LAMBDA -> Texels<V> {
+        if (oneCheck) return {V(oneTexel[0]), V(oneTexel[1]), V(oneTexel[2])};
+        const V w = k.blend(qa, qb, qc, qd);
+        const V u = k.blend(ua, ub, uc, ud) / w, v = k.blend(va, vb, vc, vd) / w;
+        return checker ? checkerTexels(*checker, u, v) : sampledTexels(textures, texture, u, v, n);
+      };
+      const Texels<V> t = texels();
       auto channel = [&](int a) PAPRSEK_SIMD_INLINE_LAMBDA {
         return t[size_t(a)] * blendOf(modulate, k, a) + blendOf(add, k, a);
       };
