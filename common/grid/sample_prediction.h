@@ -32,8 +32,6 @@ class SamplePrediction {
       if (present[i]) steps_.push_back({uint32_t(i), parentsPresent(predictors[i], present)});
   }
 
-  bool everyOnePresent() const { return allPresent_; }
-
   /// Calls code(i, predicted) for every present sample i in order, where
   /// predicted[f] predicts columns[f][i] from the values code has stored
   /// there for earlier samples: N fields of the samples walked at once

@@ -30,7 +30,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (ReceivedFrame& frame : recording.frames) {
     if (frame.mode != paprsek::proto::StreamMode::Grid) continue;
     decodeGridPayload(frame);
-    // A small largest point, so that both points and quads are made.
     if (frame.grid) buildDrawList(*frame.grid, kCheckers, list);
   }
   return 0;
