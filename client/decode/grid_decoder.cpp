@@ -8,10 +8,19 @@
 
 namespace paprsek::client {
 
-void decodeGridPayload(ReceivedFrame& frame) {
+void GridDecoder::run(const std::function<void()>& first, const std::function<void()>& second) {
+  auto part = [&](int i) { (i == 0 ? first : second)(); };
+  helper_.run(2, part);
+}
+
+std::shared_ptr<const grid::GridFrame> GridDecoder::decode(std::span<const uint8_t> payload) {
+  return std::make_shared<const grid::GridFrame>(grid::decodeGrid(payload, *this));
+}
+
+void GridDecoder::decode(ReceivedFrame& frame) {
   auto start = std::chrono::steady_clock::now();
   try {
-    frame.grid = std::make_shared<const grid::GridFrame>(grid::decodeGrid(frame.payload));
+    frame.grid = decode(frame.payload);
   } catch (const std::exception& e) {  // GridCodecError, or no memory for a huge claim
     frame.decodeError = e.what();      // "grid: ..." names what was wrong
   }

@@ -120,7 +120,7 @@ class ServerLink::Session {
     } else if (auto* gridFrame = std::get_if<proto::GridFrame>(&m.message)) {
       ReceivedFrame r{gridFrame->info, proto::StreamMode::Grid, std::move(gridFrame->grid),
                       m.wireBytes,     clientNowUs(),           connection};
-      decodeGridPayload(r);  // here, off the window's thread
+      link_.gridDecoder_.decode(r);  // here, off the window's thread
       post(std::move(r));
     } else if (auto* asset = std::get_if<proto::SceneAsset>(&m.message)) {
       assets_.begin(*asset);

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "decode/grid_decoder.h"
 #include "net/link_events.h"
 #include "net/outgoing_state.h"
 #include "net/tcp_socket.h"
@@ -64,7 +65,8 @@ class ServerLink {
   std::mutex eventsMutex_;
   std::vector<LinkEvent> events_;
   uint32_t connection_ = 0;
-  int failures_ = 0;  // attempts since the last Welcome
+  int failures_ = 0;         // attempts since the last Welcome
+  GridDecoder gridDecoder_;  // the link thread's, with a helper of its own
   std::thread thread_;
 };
 

@@ -30,11 +30,11 @@ int32_t missingTexture(const grid::GridFrame& grid, const GridTextures& textures
 
 }  // namespace
 
-std::shared_ptr<const grid::GridFrame> GridFrameView::gridOf(const ReceivedFrame& frame) const {
+std::shared_ptr<const grid::GridFrame> GridFrameView::gridOf(const ReceivedFrame& frame) {
   if (frame.grid) return frame.grid;
   if (!frame.decodeError.empty()) throw FrameRejected(frame.decodeError);
   try {
-    return std::make_shared<const grid::GridFrame>(grid::decodeGrid(frame.payload));
+    return decoder_.decode(frame.payload);
   } catch (const grid::GridCodecError& e) {
     throw FrameRejected(e.what());
   }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "decode/grid_decoder.h"
 #include "grid/grid_frame.h"
 #include "grid/texture_bitmap.h"
 #include "view/frame_view.h"
@@ -45,7 +46,7 @@ class GridFrameView final : public FrameView {
   Pixels readTraced();
 
  private:
-  std::shared_ptr<const grid::GridFrame> gridOf(const ReceivedFrame& frame) const;
+  std::shared_ptr<const grid::GridFrame> gridOf(const ReceivedFrame& frame);
   void check(const ReceivedFrame& frame, const grid::GridFrame& grid) const;
   /// The shown grid's cells and samples to the GPU, with its scene's
   /// textures as they are now.
@@ -53,6 +54,7 @@ class GridFrameView final : public FrameView {
   void renderCells();
   void showTraced(const ViewportRect& r);
 
+  GridDecoder decoder_;  // for frames that come coded (a replay's)
   GridCellPass cells_;
   GridOutlinePass outlines_;
   OffscreenTarget target_;

@@ -29,4 +29,11 @@ CellBox cellBox(const GridFrame& grid, uint32_t x, uint32_t y, int level) {
   return b;
 }
 
+size_t tracedPixelBytes(const GridFrame& grid) {
+  size_t bytes = 0;
+  for (const Cell& c : grid.cells)
+    if (c.fill == CellFill::Traced) bytes += size_t(cellBox(grid, c).pixelCount()) * 3;
+  return bytes;
+}
+
 }  // namespace paprsek::grid

@@ -4,6 +4,7 @@
 // [x0, x1) x [y0, y1)), so every pixel has exactly one cell. Computed in
 // integers, so every consumer finds the same pixels.
 
+#include <cstddef>
 #include <cstdint>
 
 #include "grid/grid_frame.h"
@@ -31,5 +32,8 @@ CellBox cellBox(const GridFrame& grid, uint32_t x, uint32_t y, int level);
 inline CellBox cellBox(const GridFrame& grid, const Cell& c) {
   return cellBox(grid, c.x, c.y, c.level);
 }
+/// The bytes the traced cells' pixels take (RGB), as grid.tracedPixels
+/// holds them.
+size_t tracedPixelBytes(const GridFrame& grid);
 
 }  // namespace paprsek::grid

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "grid/canonical_order.h"
+#include "grid/cell_geometry.h"
+#include "grid/parallel_pair.h"
 #include "grid/sample_prediction.h"
 #include "grid/traced_prediction.h"
 #include "grid/validate.h"
@@ -73,11 +75,27 @@ class Reader {
       v |= uint64_t(b & 0x7f) << shift;
       if (!(b & 0x80)) return v;
     }
-    throw GridCodecError("grid: a variable-length number is too long");
+    tooLong();
   }
-  int64_t signedDelta() {
-    const uint64_t v = varint();
-    return int64_t(v >> 1) ^ -int64_t(v & 1);
+  int64_t signedDelta() { return unzigzag(varint()); }
+  /// n of them into out[0], out[stride], ...: unchecked while a longest
+  /// number still fits.
+  void signedDeltas(size_t n, int64_t* out, size_t stride) {
+    constexpr size_t kLongest = 6;  // 42 bits, 7 a byte
+    const uint8_t* p = in_.data() + at_;
+    size_t k = 0;
+    for (; k < n && size_t(in_.data() + in_.size() - p) >= kLongest; ++k) {
+      uint64_t v = 0;
+      for (int shift = 0;; shift += 7) {
+        const uint8_t b = *p++;
+        v |= uint64_t(b & 0x7f) << shift;
+        if (!(b & 0x80)) break;
+        if (shift == 7 * (kLongest - 1)) tooLong();
+      }
+      out[k * stride] = unzigzag(v);
+    }
+    at_ = size_t(p - in_.data());
+    for (; k < n; ++k) out[k * stride] = signedDelta();
   }
   void bytes(size_t n, std::vector<uint8_t>& out) {
     if (in_.size() - at_ < n) truncated(std::to_string(n) + " pixel bytes");
@@ -87,6 +105,10 @@ class Reader {
   size_t left() const { return in_.size() - at_; }
 
  private:
+  static int64_t unzigzag(uint64_t v) { return int64_t(v >> 1) ^ -int64_t(v & 1); }
+  [[noreturn]] static void tooLong() {
+    throw GridCodecError("grid: a variable-length number is too long");
+  }
   // The message is made only on failure: u8() runs for every byte.
   [[noreturn]] void truncated(const std::string& what) const {
     throw GridCodecError("grid: truncated at byte " + std::to_string(at_) + ", expected " + what);
@@ -117,37 +139,43 @@ struct Field {
   int64_t lo, hi;
 };
 
-/// A field's values, one per sample (left unset where absent: nothing
-/// reads them). Within 32 bits: colours are 16, coordinates 31 with sign.
-using Column = std::unique_ptr<int32_t[]>;
+/// N fields' values, sample by sample (left unset where a sample has none:
+/// nothing reads them). Within 32 bits: colours are 16, coordinates 31
+/// with sign.
+using Rows = std::unique_ptr<int32_t[]>;
+using Deltas = std::unique_ptr<int64_t[]>;
 
-/// N fields of the samples the prediction visits, on the wire one field
-/// after another, each value as its delta from the prediction: the deltas
-/// are read first, then the predictions walked once for all N fields.
+/// N fields of `count` samples, on the wire one field after another, each
+/// value as its delta from the prediction; kept sample by sample.
 template <size_t N>
-std::array<Column, N> readFields(Reader& r, const SamplePrediction& prediction,
-                                 const std::array<Field, N>& fields) {
-  const size_t present = prediction.presentCount();
-  const auto deltas = std::make_unique_for_overwrite<int64_t[]>(N * present);
-  for (size_t k = 0; k < N * present; ++k) deltas[k] = r.signedDelta();
-  std::array<Column, N> columns;
-  std::array<int32_t*, N> at;
-  for (size_t f = 0; f < N; ++f) {
-    columns[f] = std::make_unique_for_overwrite<int32_t[]>(prediction.sampleCount());
-    at[f] = columns[f].get();
-  }
-  size_t step = 0;
-  prediction.walk(at, [&](size_t i, const std::array<int64_t, N>& predicted) {
+Deltas readDeltas(Reader& r, size_t count) {
+  auto deltas = std::make_unique_for_overwrite<int64_t[]>(N * count);
+  for (size_t f = 0; f < N; ++f) r.signedDeltas(count, deltas.get() + f, N);
+  return deltas;
+}
+
+/// N fields' values from their deltas (readDeltas), the predictions walked
+/// once for all N.
+template <size_t N>
+Rows walkFields(const SamplePrediction& prediction, const int64_t* deltas,
+                const std::array<Field, N>& fields) {
+  Rows rows = std::make_unique_for_overwrite<int32_t[]>(prediction.sampleCount() * N);
+  const int64_t* d = deltas;
+  prediction.walkRows<N>(rows.get(), [&](size_t i, const std::array<int64_t, N>& predicted) {
+    bool outside = false;
     for (size_t f = 0; f < N; ++f) {
-      const int64_t v = predicted[f] + deltas[f * present + step];
-      if (v < fields[f].lo || v > fields[f].hi)
-        throw GridCodecError(std::string("grid: ") + fields[f].what + " of sample " +
-                             std::to_string(i) + " is out of range");
-      at[f][i] = int32_t(v);
+      const int64_t v = predicted[f] + d[f];
+      outside |= v < fields[f].lo || v > fields[f].hi;
+      rows[i * N + f] = int32_t(v);
     }
-    ++step;
+    if (outside) [[unlikely]]
+      for (size_t f = 0; f < N; ++f)
+        if (const int64_t v = predicted[f] + d[f]; v < fields[f].lo || v > fields[f].hi)
+          throw GridCodecError(std::string("grid: ") + fields[f].what + " of sample " +
+                               std::to_string(i) + " is out of range");
+    d += N;
   });
-  return columns;
+  return rows;
 }
 
 constexpr float Rgb::*kChannels[3] = {&Rgb::r, &Rgb::g, &Rgb::b};
@@ -161,36 +189,62 @@ void writeColors(Writer& w, const SamplePrediction& prediction, const std::vecto
 
 constexpr Field kColor{"a colour", 0, kMaxFixedColor};
 
-void readColors(Reader& r, const SamplePrediction& prediction, std::vector<Sample>& samples) {
-  const auto c = readFields<3>(r, prediction, {kColor, kColor, kColor});
+/// What follows the structure on the wire, read but not yet predicted.
+struct SampleSection {
+  Deltas colors;               // 3 per sample
+  std::vector<bool> textured;  // per sample
+  size_t texturedCount = 0;
+  Deltas texturing;  // 10 per textured sample
+};
+
+SampleSection readSampleSection(Reader& r, size_t samples) {
+  SampleSection s;
+  s.colors = readDeltas<3>(r, samples);
+  std::vector<uint8_t> flags;
+  r.bytes((samples + 7) / 8, flags);
+  s.textured.resize(samples);
+  for (size_t i = 0; i < samples; ++i) {
+    s.textured[i] = flags[i / 8] & (1u << (i % 8));
+    s.texturedCount += s.textured[i];
+  }
+  s.texturing = readDeltas<10>(r, s.texturedCount);
+  return s;
+}
+
+void decodeColors(const std::vector<Predictor>& predictors, const SampleSection& section,
+                  std::vector<Sample>& samples) {
+  const SamplePrediction everyOne(predictors, std::vector<bool>(samples.size(), true));
+  const auto c = walkFields<3>(everyOne, section.colors.get(), {kColor, kColor, kColor});
   for (size_t i = 0; i < samples.size(); ++i)
-    samples[i].color = {fromFixed(uint16_t(c[0][i])), fromFixed(uint16_t(c[1][i])),
-                        fromFixed(uint16_t(c[2][i]))};
+    samples[i].color = {fromFixed(uint16_t(c[i * 3])), fromFixed(uint16_t(c[i * 3 + 1])),
+                        fromFixed(uint16_t(c[i * 3 + 2]))};
 }
 
 /// The textured samples' texture, coordinates, modulating and additive
 /// colours (a grid without textured samples carries none of them).
-void readTexturing(Reader& r, const std::vector<Predictor>& predictors,
-                   const std::vector<bool>& textured, std::vector<Sample>& samples) {
+void decodeTexturing(const std::vector<Predictor>& predictors, const SampleSection& section,
+                     std::vector<Sample>& samples) {
+  if (section.texturedCount == 0) return;
+  const std::vector<bool>& textured = section.textured;
   const SamplePrediction texturedOnly(predictors, textured);
   constexpr Field kCoordinate{"a texture coordinate", -kMaxFixedCoordinate, kMaxFixedCoordinate};
-  const auto t = readFields<10>(
-      r, texturedOnly,
+  const auto t = walkFields<10>(
+      texturedOnly, section.texturing.get(),
       {Field{"the texture index", 0, 0x7fffffff}, kCoordinate, kCoordinate,
        Field{"a depth", 1, kMaxFixedCoordinate}, kColor, kColor, kColor, kColor, kColor, kColor});
-  const auto color = [&](size_t first, size_t i) {
-    return Rgb{fromFixed(uint16_t(t[first][i])), fromFixed(uint16_t(t[first + 1][i])),
-               fromFixed(uint16_t(t[first + 2][i]))};
+  const auto color = [](const int32_t* c) {
+    return Rgb{fromFixed(uint16_t(c[0])), fromFixed(uint16_t(c[1])), fromFixed(uint16_t(c[2]))};
   };
   for (size_t i = 0; i < samples.size(); ++i) {
     if (!textured[i]) continue;
+    const int32_t* v = &t[i * 10];
     Sample& s = samples[i];
-    s.texture = t[0][i];
-    s.u = float(t[1][i]) / kCoordinateScale;
-    s.v = float(t[2][i]) / kCoordinateScale;
-    s.depth = float(t[3][i]) / kCoordinateScale;
-    s.modulate = color(4, i);
-    s.add = color(7, i);
+    s.texture = v[0];
+    s.u = float(v[1]) / kCoordinateScale;
+    s.v = float(v[2]) / kCoordinateScale;
+    s.depth = float(v[3]) / kCoordinateScale;
+    s.modulate = color(v + 4);
+    s.add = color(v + 7);
   }
 }
 
@@ -249,7 +303,7 @@ std::vector<uint8_t> encodeGrid(const GridFrame& g) {
   return zstdCompress(w.data(), "grid");
 }
 
-GridFrame decodeGrid(std::span<const uint8_t> bytes) {
+GridFrame decodeGrid(std::span<const uint8_t> bytes, ParallelPair& pair) {
   const std::vector<uint8_t> raw = zstdDecompress(bytes, kMaxDecodedGridBytes, "grid");
   Reader r(raw);
   for (uint8_t b : kMagic)
@@ -272,28 +326,40 @@ GridFrame decodeGrid(std::span<const uint8_t> bytes) {
                          " does not fit " + std::to_string(cells) + " cells");
   std::vector<uint8_t> structure;
   r.bytes(r.u32(), structure);
+  // The structure and the samples' values follow one another on the wire
+  // but are decoded apart: each half of the decode is two parts that run
+  // at once when `pair` lends a thread.
   std::vector<Predictor> predictors;
-  const size_t made = decodeStructure(structure, g, cells, &predictors);  // canonical corners
-  if (made != samples || g.cells.size() != cells)
-    throw GridCodecError("grid: " + std::to_string(samples) + " samples and " +
-                         std::to_string(cells) + " cells announced, the structure makes " +
-                         std::to_string(made) + " and " + std::to_string(g.cells.size()));
+  SampleSection section;
+  runBoth(
+      pair,
+      [&] {
+        const size_t made = decodeStructure(structure, g, cells, &predictors);  // canonical corners
+        if (made != samples || g.cells.size() != cells)
+          throw GridCodecError("grid: " + std::to_string(samples) + " samples and " +
+                               std::to_string(cells) + " cells announced, the structure makes " +
+                               std::to_string(made) + " and " + std::to_string(g.cells.size()));
+      },
+      [&] {
+        section = readSampleSection(r, samples);
+        r.bytes(traced, g.tracedPixels);
+        if (r.left() != 0)
+          throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
+      });
   g.samples.resize(samples);
-  std::vector<bool> all(samples, true), textured(samples);
-  const SamplePrediction everyOne(predictors, all);
-  readColors(r, everyOne, g.samples);
-  std::vector<uint8_t> flags;
-  r.bytes((samples + 7) / 8, flags);
-  bool anyTextured = false;
-  for (size_t i = 0; i < samples; ++i) {
-    textured[i] = flags[i / 8] & (1u << (i % 8));
-    anyTextured = anyTextured || textured[i];
-  }
-  if (anyTextured) readTexturing(r, predictors, textured, g.samples);
-  r.bytes(traced, g.tracedPixels);
-  if (r.left() != 0) throw GridCodecError("grid: " + std::to_string(r.left()) + " bytes left over");
-  if (auto error = validate(g)) throw GridCodecError("grid: " + *error);
-  restoreTracedPixels(g);  // the residuals, now that the cells are known to be sound
+  // The traced pixels are restored from the colours beside the texturing
+  // and the validation: decodeStructure made cells that tile the grid with
+  // corners among the samples, so only the pixels' count is left to check.
+  runBoth(
+      pair,
+      [&] {
+        decodeColors(predictors, section, g.samples);
+        if (tracedPixelBytes(g) == g.tracedPixels.size()) restoreTracedPixels(g);
+      },
+      [&] {
+        decodeTexturing(predictors, section, g.samples);
+        if (auto error = validate(g)) throw GridCodecError("grid: " + *error);
+      });
   return g;
 }
 

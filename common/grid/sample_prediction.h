@@ -55,6 +55,26 @@ class SamplePrediction {
     for (const Step& s : steps_) step(size_t(s.sample), s.predicted);
   }
 
+  /// As walk, for N fields stored sample by sample, rows[i * N + f]: a
+  /// prediction then reads its parents' fields side by side.
+  template <size_t N, class T, class Code>
+  void walkRows(T* rows, Code&& code) const {
+    std::array<int64_t, N> last{}, predicted;
+    const auto step = [&](size_t i, bool usePredictor) {
+      if (usePredictor)
+        predictRow(predictors_[i], rows, last, predicted);
+      else
+        predicted = last;
+      code(i, predicted);
+      for (size_t f = 0; f < N; ++f) last[f] = rows[i * N + f];
+    };
+    if (allPresent_) {
+      for (size_t i = 0; i < predictors_.size(); ++i) step(i, true);
+      return;
+    }
+    for (const Step& s : steps_) step(size_t(s.sample), s.predicted);
+  }
+
   /// One field: code(i, prediction) reads or writes values[i].
   template <class Code>
   void walk(std::vector<int64_t>& values, Code&& code) const {
@@ -88,6 +108,29 @@ class SamplePrediction {
         const T* v = columns[f];
         out[f] = value([&](int k) { return int64_t(v[p.from[size_t(k)]]); });
       }
+    };
+    switch (p.kind) {
+      case Predictor::None:
+        out = last;
+        return;
+      case Predictor::One:
+        return each([](auto at) { return at(0); });
+      case Predictor::Mean2:
+        return each([](auto at) { return (at(0) + at(1) + 1) >> 1; });
+      case Predictor::Mean4:
+        return each([](auto at) { return (at(0) + at(1) + at(2) + at(3) + 2) >> 2; });
+      case Predictor::Median:
+        return each([](auto at) { return median(at(0), at(1), at(2)); });
+    }
+    out = last;
+  }
+
+  template <size_t N, class T>
+  static void predictRow(const Predictor& p, const T* rows, const std::array<int64_t, N>& last,
+                         std::array<int64_t, N>& out) {
+    const auto each = [&](auto&& value) {
+      for (size_t f = 0; f < N; ++f)
+        out[f] = value([&](int k) { return int64_t(rows[size_t(p.from[size_t(k)]) * N + f]); });
     };
     switch (p.kind) {
       case Predictor::None:

@@ -15,7 +15,8 @@ namespace paprsek::grid {
 /// The traced pixels of a valid grid as residuals, in the same order.
 std::vector<uint8_t> tracedResiduals(const GridFrame& grid);
 /// Turns grid.tracedPixels from residuals back into pixels, in place;
-/// grid.cells and grid.samples must be valid.
+/// grid.cells must tile the grid with corners among grid.samples, and
+/// grid.tracedPixels hold tracedPixelBytes.
 void restoreTracedPixels(GridFrame& grid);
 
 }  // namespace paprsek::grid

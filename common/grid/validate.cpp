@@ -18,7 +18,6 @@ class TreeWalk {
 
   std::optional<std::string> base(uint32_t x, uint32_t y) { return node(x, y, 0); }
   size_t next() const { return next_; }
-  size_t tracedBytes() const { return tracedBytes_; }
 
  private:
   std::optional<std::string> node(uint32_t x, uint32_t y, int level) {
@@ -51,7 +50,6 @@ class TreeWalk {
         if (const Sample& x = g_.samples[s]; x.texture < 0 || !(x.depth > 0))
           return name() + ": textured, but its sample " + std::to_string(s) +
                  (x.texture < 0 ? " has no texture" : " has no depth");
-    if (c.fill == CellFill::Traced) tracedBytes_ += size_t(cellBox(g_, c).pixelCount()) * 3;
     return std::nullopt;
   }
 
@@ -61,7 +59,6 @@ class TreeWalk {
 
   const GridFrame& g_;
   size_t next_ = 0;
-  size_t tracedBytes_ = 0;
 };
 
 }  // namespace
@@ -80,8 +77,8 @@ std::optional<std::string> validate(const GridFrame& g) {
       if (auto e = walk.base(i * span, j * span)) return e;
   if (walk.next() != g.cells.size())
     return std::to_string(g.cells.size() - walk.next()) + " cells beyond the last base cell";
-  if (walk.tracedBytes() != g.tracedPixels.size())
-    return "traced cells hold " + std::to_string(walk.tracedBytes()) + " pixel bytes, the frame " +
+  if (const size_t bytes = tracedPixelBytes(g); bytes != g.tracedPixels.size())
+    return "traced cells hold " + std::to_string(bytes) + " pixel bytes, the frame " +
            std::to_string(g.tracedPixels.size());
   return std::nullopt;
 }

@@ -16,6 +16,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace paprsek::client;
   static GridDrawList list;
+  static GridDecoder decoder;
   // Texture 1 a checker, so that cells of both kinds are made.
   static const paprsek::grid::CheckerPattern checker{{1, 1, 1}, {0, 0, 0}, 2};
   static const paprsek::grid::CheckerPattern* const kCheckers[] = {nullptr, &checker};
@@ -29,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   for (ReceivedFrame& frame : recording.frames) {
     if (frame.mode != paprsek::proto::StreamMode::Grid) continue;
-    decodeGridPayload(frame);
+    decoder.decode(frame);
     if (frame.grid) buildDrawList(*frame.grid, kCheckers, list);
   }
   return 0;
