@@ -54,6 +54,7 @@ Window::Window(int width, int height, bool fullscreen, bool vsync, const std::st
   glfwSetMouseButtonCallback(window_, buttonCallback);
   glfwSetScrollCallback(window_, scrollCallback);
   glfwSetFramebufferSizeCallback(window_, resizeCallback);
+  glfwGetFramebufferSize(window_, &framebufferW_, &framebufferH_);
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
@@ -99,6 +100,7 @@ void Window::scrollCallback(GLFWwindow* w, double, double dy) {
 
 void Window::resizeCallback(GLFWwindow* w, int width, int height) {
   Window& self = of(w);
+  self.framebufferW_ = width, self.framebufferH_ = height;
   if (self.handler_ && width > 0 && height > 0) self.handler_->onResize(width, height);
 }
 
@@ -142,18 +144,6 @@ void Window::setSize(int width, int height) { glfwSetWindowSize(window_, width, 
 bool Window::keyHeld(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
 bool Window::shiftHeld() const {
   return keyHeld(GLFW_KEY_LEFT_SHIFT) || keyHeld(GLFW_KEY_RIGHT_SHIFT);
-}
-
-int Window::framebufferWidth() const {
-  int w = 0, h = 0;
-  glfwGetFramebufferSize(window_, &w, &h);
-  return w;
-}
-
-int Window::framebufferHeight() const {
-  int w = 0, h = 0;
-  glfwGetFramebufferSize(window_, &w, &h);
-  return h;
 }
 
 }  // namespace paprsek::client

@@ -40,8 +40,10 @@ class Window {
   void setSize(int width, int height);
   bool keyHeld(int glfwKey) const;
   bool shiftHeld() const;
-  int framebufferWidth() const;
-  int framebufferHeight() const;
+  /// The size the window system last reported (asking it is a round trip
+  /// to the X server, a tenth of a millisecond).
+  int framebufferWidth() const { return framebufferW_; }
+  int framebufferHeight() const { return framebufferH_; }
 
  private:
   static Window& of(GLFWwindow* w);
@@ -56,6 +58,7 @@ class Window {
   bool dragging_ = false;
   double lastX_ = 0, lastY_ = 0;
   int windowedX_ = 0, windowedY_ = 0, windowedW_ = 0, windowedH_ = 0;
+  int framebufferW_ = 0, framebufferH_ = 0;
 };
 
 }  // namespace paprsek::client
