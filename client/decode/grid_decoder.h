@@ -4,7 +4,9 @@
 // assembled texture asset (grid::decodeTextureBitmap). Bad bytes are
 // reported, never thrown past.
 
+#include <functional>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "decode/worker_threads.h"

@@ -161,7 +161,7 @@ Rows walkFields(const SamplePrediction& prediction, const int64_t* deltas,
                 const std::array<Field, N>& fields) {
   Rows rows = std::make_unique_for_overwrite<int32_t[]>(prediction.sampleCount() * N);
   const int64_t* d = deltas;
-  prediction.walkRows<N>(rows.get(), [&](size_t i, const std::array<int64_t, N>& predicted) {
+  prediction.walk<N>(rows.get(), [&](size_t i, const std::array<int64_t, N>& predicted) {
     bool outside = false;
     for (size_t f = 0; f < N; ++f) {
       const int64_t v = predicted[f] + d[f];

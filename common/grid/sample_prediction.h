@@ -33,42 +33,22 @@ class SamplePrediction {
   }
 
   /// Calls code(i, predicted) for every present sample i in order, where
-  /// predicted[f] predicts columns[f][i] from the values code has stored
-  /// there for earlier samples: N fields of the samples walked at once
-  /// (each column has one entry per sample, of 32 or 64 bits; predictions
-  /// are made in 64).
+  /// predicted[f] predicts rows[i * N + f] from the values code has stored
+  /// there for earlier samples: N fields of the samples walked at once,
+  /// stored sample by sample so that a prediction reads its parents'
+  /// fields side by side (of 32 or 64 bits; predictions are made in 64).
   template <size_t N, class T, class Code>
-  void walk(const std::array<T*, N>& columns, Code&& code) const {
+  void walk(T* rows, Code&& code) const {
     std::array<int64_t, N> last{}, predicted;
     const auto step = [&](size_t i, bool usePredictor) {
       if (usePredictor)
-        predict(predictors_[i], columns, last, predicted);
-      else
-        predicted = last;
-      code(i, predicted);
-      for (size_t f = 0; f < N; ++f) last[f] = columns[f][i];
-    };
-    if (allPresent_) {  // colours: every sample carries one, no presence to test
-      for (size_t i = 0; i < predictors_.size(); ++i) step(i, true);
-      return;
-    }
-    for (const Step& s : steps_) step(size_t(s.sample), s.predicted);
-  }
-
-  /// As walk, for N fields stored sample by sample, rows[i * N + f]: a
-  /// prediction then reads its parents' fields side by side.
-  template <size_t N, class T, class Code>
-  void walkRows(T* rows, Code&& code) const {
-    std::array<int64_t, N> last{}, predicted;
-    const auto step = [&](size_t i, bool usePredictor) {
-      if (usePredictor)
-        predictRow(predictors_[i], rows, last, predicted);
+        predict(predictors_[i], rows, last, predicted);
       else
         predicted = last;
       code(i, predicted);
       for (size_t f = 0; f < N; ++f) last[f] = rows[i * N + f];
     };
-    if (allPresent_) {
+    if (allPresent_) {  // colours: every sample carries one, no presence to test
       for (size_t i = 0; i < predictors_.size(); ++i) step(i, true);
       return;
     }
@@ -78,12 +58,11 @@ class SamplePrediction {
   /// One field: code(i, prediction) reads or writes values[i].
   template <class Code>
   void walk(std::vector<int64_t>& values, Code&& code) const {
-    walk(std::array<int64_t*, 1>{values.data()},
-         [&](size_t i, const std::array<int64_t, 1>& predicted) { code(i, predicted[0]); });
+    walk<1>(values.data(),
+            [&](size_t i, const std::array<int64_t, 1>& predicted) { code(i, predicted[0]); });
   }
 
-  /// How many samples a walk visits, of how many.
-  size_t presentCount() const { return allPresent_ ? predictors_.size() : steps_.size(); }
+  /// How many samples there are, present or not.
   size_t sampleCount() const { return predictors_.size(); }
 
  private:
@@ -101,33 +80,8 @@ class SamplePrediction {
 
   // One switch on the predictor for all N fields.
   template <size_t N, class T>
-  static void predict(const Predictor& p, const std::array<T*, N>& columns,
-                      const std::array<int64_t, N>& last, std::array<int64_t, N>& out) {
-    const auto each = [&](auto&& value) {
-      for (size_t f = 0; f < N; ++f) {
-        const T* v = columns[f];
-        out[f] = value([&](int k) { return int64_t(v[p.from[size_t(k)]]); });
-      }
-    };
-    switch (p.kind) {
-      case Predictor::None:
-        out = last;
-        return;
-      case Predictor::One:
-        return each([](auto at) { return at(0); });
-      case Predictor::Mean2:
-        return each([](auto at) { return (at(0) + at(1) + 1) >> 1; });
-      case Predictor::Mean4:
-        return each([](auto at) { return (at(0) + at(1) + at(2) + at(3) + 2) >> 2; });
-      case Predictor::Median:
-        return each([](auto at) { return median(at(0), at(1), at(2)); });
-    }
-    out = last;
-  }
-
-  template <size_t N, class T>
-  static void predictRow(const Predictor& p, const T* rows, const std::array<int64_t, N>& last,
-                         std::array<int64_t, N>& out) {
+  static void predict(const Predictor& p, const T* rows, const std::array<int64_t, N>& last,
+                      std::array<int64_t, N>& out) {
     const auto each = [&](auto&& value) {
       for (size_t f = 0; f < N; ++f)
         out[f] = value([&](int k) { return int64_t(rows[size_t(p.from[size_t(k)]) * N + f]); });
