@@ -18,6 +18,10 @@ target_link_libraries(paprsek-bench PRIVATE paprsek_render CLI11::CLI11 nlohmann
 set_property(SOURCE cli.cpp APPEND PROPERTY COMPILE_OPTIONS -Wno-null-dereference)
 target_compile_definitions(paprsek-bench PRIVATE PAPRSEK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
+# paprsek-grid-decode: a coded grid frame's decode, on one thread and two.
+add_executable(paprsek-grid-decode grid_decode_main.cpp)
+target_link_libraries(paprsek-grid-decode PRIVATE paprsek_grid)
+
 if(embree_FOUND)
   message(STATUS "paprsek-bench: Embree ${embree_VERSION} found, benchmarking against it")
   target_sources(paprsek-bench PRIVATE embree_tracer.cpp)

@@ -8,13 +8,8 @@
 
 namespace paprsek::client {
 
-void GridDecoder::run(const std::function<void()>& first, const std::function<void()>& second) {
-  auto part = [&](int i) { (i == 0 ? first : second)(); };
-  helper_.run(2, part);
-}
-
 std::shared_ptr<const grid::GridFrame> GridDecoder::decode(std::span<const uint8_t> payload) {
-  return std::make_shared<const grid::GridFrame>(grid::decodeGrid(payload, *this));
+  return std::make_shared<const grid::GridFrame>(grid::decodeGrid(payload, pair_));
 }
 
 void GridDecoder::decode(ReceivedFrame& frame) {

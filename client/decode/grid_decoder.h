@@ -4,12 +4,10 @@
 // assembled texture asset (grid::decodeTextureBitmap). Bad bytes are
 // reported, never thrown past.
 
-#include <functional>
 #include <memory>
 #include <span>
 #include <string>
 
-#include "decode/worker_threads.h"
 #include "grid/parallel_pair.h"
 #include "net/link_events.h"
 #include "protocol/asset_assembler.h"
@@ -17,9 +15,8 @@
 namespace paprsek::client {
 
 /// Decodes grid frames, each with the help of a second thread kept for it.
-class GridDecoder final : private grid::ParallelPair {
+class GridDecoder {
  public:
-  GridDecoder() : helper_(1) {}
   /// Sets frame.grid, or frame.decodeError naming what was wrong, and
   /// frame.decodeMs.
   void decode(ReceivedFrame& frame);
@@ -27,8 +24,7 @@ class GridDecoder final : private grid::ParallelPair {
   std::shared_ptr<const grid::GridFrame> decode(std::span<const uint8_t> payload);
 
  private:
-  void run(const std::function<void()>& first, const std::function<void()>& second) override;
-  WorkerThreads helper_;
+  grid::ThreadPair pair_;
 };
 
 /// The texture of an assembled asset; throws std::runtime_error naming the

@@ -4,8 +4,11 @@
 // parts (grid_codec.h); a caller without threads to spare runs them one
 // after the other.
 
+#include <condition_variable>
 #include <exception>
 #include <functional>
+#include <mutex>
+#include <thread>
 
 namespace paprsek::grid {
 
@@ -24,6 +27,26 @@ class SerialPair final : public ParallelPair {
     first();
     second();
   }
+};
+
+/// The first on the caller's thread, the second on a thread kept for it:
+/// no thread is made per pair. One caller at a time.
+class ThreadPair final : public ParallelPair {
+ public:
+  ThreadPair();
+  ~ThreadPair() override;
+  ThreadPair(const ThreadPair&) = delete;
+  ThreadPair& operator=(const ThreadPair&) = delete;
+  void run(const std::function<void()>& first, const std::function<void()>& second) override;
+
+ private:
+  void serve();
+
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void()>* second_ = nullptr;  // the job waiting or running
+  bool stopping_ = false;
+  std::thread helper_;  // last: started once the rest is set
 };
 
 /// Runs both through `pair`, then rethrows what first() threw, if anything,

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "grid/canonical_order.h"
 #include "grid/grid_codec.h"
@@ -127,16 +126,6 @@ TEST(GridCodec, RefusesAGridOfAnotherVersion) {
     EXPECT_NE(std::string(e.what()).find("version 1, expected 4"), std::string::npos) << e.what();
   }
 }
-
-/// The second part on a thread of its own.
-class ThreadPair final : public ParallelPair {
- public:
-  void run(const std::function<void()>& first, const std::function<void()>& second) override {
-    std::thread helper(second);
-    first();
-    helper.join();
-  }
-};
 
 /// The grid decoded, or the error's message.
 std::pair<std::optional<GridFrame>, std::string> decodedOrError(std::span<const uint8_t> wire,
