@@ -5,6 +5,7 @@
 //   paprsek-grid-decode g/grid.bin
 // A program to run by hand, not a test: the figures depend on the machine.
 
+#include <malloc.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -45,6 +46,11 @@ int usage(const char* why) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || argc > 3) return usage("one grid file expected, then optionally a run count");
+  // Freed memory kept, as in the client's heap, which has held frames for
+  // a while (its replay's decode time does not change with these): else
+  // each decode's fresh pages dominate the figure, differently per thread.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   std::ifstream in(argv[1], std::ios::binary);
   if (!in) return usage((std::string("cannot read ") + argv[1]).c_str());
   const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
