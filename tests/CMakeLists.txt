@@ -16,13 +16,15 @@ gtest_discover_tests(paprsek_server_tests DISCOVERY_TIMEOUT 60)
 # --- protocol and integration tests (begin)
 add_executable(paprsek_common_tests
   unit/common/asset_assembler_test.cpp
+  unit/common/grid_decode_test.cpp
   unit/common/grid_messages_test.cpp
   unit/common/header_test.cpp
   unit/common/hmac_test.cpp
   unit/common/messages_test.cpp
   unit/common/settings_test.cpp
   unit/common/wire_test.cpp)
-target_link_libraries(paprsek_common_tests PRIVATE paprsek_common GTest::gtest_main)
+target_link_libraries(paprsek_common_tests PRIVATE paprsek_common paprsek_grid GTest::gtest_main)
+target_compile_definitions(paprsek_common_tests PRIVATE PAPRSEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(paprsek_common_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS common)
 
 # Integration: a real paprsek-server per test on a loopback port, driven

@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <optional>
-#include <string>
 
 #include "grid/canonical_order.h"
 #include "grid/grid_codec.h"
@@ -124,38 +122,6 @@ TEST(GridCodec, RefusesAGridOfAnotherVersion) {
     FAIL() << "a version 1 grid decoded";
   } catch (const GridCodecError& e) {
     EXPECT_NE(std::string(e.what()).find("version 1, expected 4"), std::string::npos) << e.what();
-  }
-}
-
-/// The grid decoded, or the error's message.
-std::pair<std::optional<GridFrame>, std::string> decodedOrError(std::span<const uint8_t> wire,
-                                                                ParallelPair& pair) {
-  try {
-    return {decodeGrid(wire, pair), ""};
-  } catch (const GridCodecError& e) {
-    return {std::nullopt, e.what()};
-  }
-}
-
-TEST(GridCodec, TwoThreadsDecodeAsOneDoes) {
-  SerialPair serial;
-  ThreadPair threads;
-  for (const char* name : {"mirrors", "textured"}) {
-    const std::vector<uint8_t> wire = encodeGrid(loadGridFiles(kVectors / name).grid);
-    EXPECT_EQ(decodeGrid(wire, threads), decodeGrid(wire, serial)) << name;
-    // Any byte of the content changed: the same grid, or the same refusal.
-    const std::vector<uint8_t> raw = zstdDecompress(wire, kMaxDecodedGridBytes, "test");
-    int refused = 0;
-    for (size_t at = 5; at < raw.size(); at += 53) {
-      std::vector<uint8_t> bad = raw;
-      bad[at] ^= uint8_t(0x5a + at);
-      const std::vector<uint8_t> badWire = zstdCompress(bad, "test");
-      const auto one = decodedOrError(badWire, serial), two = decodedOrError(badWire, threads);
-      EXPECT_EQ(two.second, one.second) << name << " byte " << at;
-      EXPECT_EQ(two.first, one.first) << name << " byte " << at;
-      refused += one.second.empty() ? 0 : 1;
-    }
-    EXPECT_GT(refused, 10) << name;
   }
 }
 
