@@ -27,11 +27,13 @@ using ColumnLanes = vfloat<SphereColumns::kWidth>;
 using ColumnMask = vmask<SphereColumns::kWidth>;
 
 /// Whether a leaf of spheres reached by `lanes` of a packet is better
-/// tested lane by lane against its spheres side by side.
+/// tested lane by lane against its spheres side by side: when that takes no
+/// more tests (a chunk of spheres for one lane) than testing sphere by
+/// sphere (all lanes against one sphere).
 template <int N>
-PAPRSEK_SIMD_INLINE bool fewLanes(const SphereColumns& s, vmask<N> lanes) {
-  // Past about half the packet, testing sphere by sphere fills more lanes.
-  return !s.empty() && stdx::popcount(lanes) <= N / 2;
+PAPRSEK_SIMD_INLINE bool fewLanes(const SphereColumns& s, vmask<N> lanes, LeafSlots prims) {
+  const uint32_t chunks = (prims.count + SphereColumns::kWidth - 1) / SphereColumns::kWidth;
+  return !s.empty() && uint32_t(stdx::popcount(lanes)) * chunks <= prims.count;
 }
 
 /// One ray with its values on every lane, for the sphere kernels
@@ -39,6 +41,11 @@ PAPRSEK_SIMD_INLINE bool fewLanes(const SphereColumns& s, vmask<N> lanes) {
 struct LaneRay {
   ColumnLanes ox, oy, oz, dx, dy, dz, tMin, tMax;
 };
+
+/// A single ray on every lane.
+inline LaneRay laneRayOf(const Ray& r, float tMin, float tMax) {
+  return {r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z, tMin, tMax};
+}
 
 /// A packet's rays as plain arrays, read lane by lane (taken out of a
 /// vector register one lane at a time, each value costs a round trip).
@@ -117,26 +124,47 @@ PAPRSEK_SIMD_INLINE int nearestEyeHit(const ColumnChunk& s, Vec3 eye, const Lane
   return nearestLane(s.valid && eyeSphereHitsOf(ray, px, py, pz, c, s.r2, root), root, t);
 }
 
+/// The slot of the nearest sphere of leaf `prims` that the ray hits within
+/// its segment, or -1, with its distance in `nearest`. `hitIn(chunk, ray,
+/// t)` is nearestHit or nearestEyeHit.
+template <class HitIn>
+PAPRSEK_SIMD_INLINE int64_t nearestSlot(const SphereColumns& s, LeafSlots prims, LaneRay ray,
+                                        float& nearest, TraceCounters& c, HitIn&& hitIn) {
+  const uint32_t end = prims.first + prims.count;
+  int64_t slot = -1;
+  for (uint32_t at = prims.first; at < end; at += SphereColumns::kWidth) {
+    float t = 0;
+    const int k = hitIn(ColumnChunk(s, at, end - at), ray, t);
+    if (k >= 0) nearest = t, ray.tMax = t, slot = int64_t(at) + k;
+  }
+  c.intersectionTests += prims.count;
+  return slot;
+}
+
+/// The slot of the first sphere of leaf `prims` whose surface the ray's
+/// segment crosses, or -1.
+PAPRSEK_SIMD_INLINE int64_t crossedSlot(const SphereColumns& s, LeafSlots prims, const LaneRay& ray,
+                                        TraceCounters& c) {
+  const uint32_t end = prims.first + prims.count;
+  for (uint32_t at = prims.first; at < end; at += SphereColumns::kWidth) {
+    c.intersectionTests += std::min<uint32_t>(end - at, SphereColumns::kWidth);
+    const int k = firstCrossed(ColumnChunk(s, at, end - at), ray);
+    if (k >= 0) return int64_t(at) + k;
+  }
+  return -1;
+}
+
 /// Each of `lanes` against the spheres of leaf `prims` of part `pi`, its
-/// nearest hit committed into `r`. `hitIn(chunk, ray, t)` is nearestHit
-/// or nearestEyeHit.
+/// nearest hit committed into `r` (see nearestSlot).
 template <int N, class HitIn>
 PAPRSEK_SIMD_INLINE void nearestInColumns(const SphereColumns& s, int pi, LeafSlots prims,
                                           RayPacket<N>& r, vmask<N> lanes, TraceCounters& c,
                                           HitIn&& hitIn) {
-  const uint32_t end = prims.first + prims.count;
   const PacketLanes<N> rays(r);
   for (unsigned bits = laneBits<N>(lanes); bits != 0; bits &= bits - 1) {
     const int lane = std::countr_zero(bits);
-    LaneRay ray = rays[lane];
-    int64_t slot = -1;
     float nearest = 0;
-    for (uint32_t at = prims.first; at < end; at += SphereColumns::kWidth) {
-      float t = 0;
-      const int k = hitIn(ColumnChunk(s, at, end - at), ray, t);
-      if (k >= 0) nearest = t, ray.tMax = t, slot = int64_t(at) + k;
-    }
-    c.intersectionTests += prims.count;
+    const int64_t slot = nearestSlot(s, prims, rays[lane], nearest, c, hitIn);
     if (slot < 0) continue;
     // Blended in rather than stored lane by lane: the vectors stay in registers.
     const vmask<N> only = vfloat<N>([](int k) { return float(k); }) == float(lane);
@@ -154,21 +182,34 @@ PAPRSEK_SIMD_INLINE vmask<N> blockedInColumns(const SphereColumns& s, int pi, Le
                                               const RayPacket<N>& r, vmask<N> lanes,
                                               int32_t* blocker, TraceCounters& c) {
   vmask<N> blocked(false);
-  const uint32_t end = prims.first + prims.count;
   const PacketLanes<N> rays(r);
   for (unsigned bits = laneBits<N>(lanes); bits != 0; bits &= bits - 1) {
     const int lane = std::countr_zero(bits);
-    const LaneRay ray = rays[lane];
-    for (uint32_t at = prims.first; at < end; at += SphereColumns::kWidth) {
-      c.intersectionTests += std::min<uint32_t>(end - at, SphereColumns::kWidth);
-      const int k = firstCrossed(ColumnChunk(s, at, end - at), ray);
-      if (k < 0) continue;
-      blocked[lane] = true;
-      if (blocker) *blocker = primitiveId(pi, false, at + uint32_t(k));
-      break;
-    }
+    const int64_t slot = crossedSlot(s, prims, rays[lane], c);
+    if (slot < 0) continue;
+    blocked[lane] = true;
+    if (blocker) *blocker = primitiveId(pi, false, size_t(slot));
   }
   return blocked;
+}
+
+/// One ray against the spheres of leaf `prims` of part `pi`: the nearest
+/// it hits within (tMin, hit.t), into `hit`.
+inline bool nearestInColumns(const SphereColumns& s, int pi, LeafSlots prims, const Ray& ray,
+                             float tMin, PrimHit& hit, TraceCounters& c) {
+  float nearest = 0;
+  const int64_t slot = nearestSlot(
+      s, prims, laneRayOf(ray, tMin, hit.t), nearest, c,
+      [](const ColumnChunk& chunk, const LaneRay& r, float& t) { return nearestHit(chunk, r, t); });
+  if (slot < 0) return false;
+  hit = {nearest, primitiveId(pi, false, size_t(slot)), 0, 0};
+  return true;
+}
+
+/// Whether a sphere of leaf `prims` crosses the ray's segment (tMin, tMax).
+inline bool crossedInColumns(const SphereColumns& s, LeafSlots prims, const Ray& ray, float tMin,
+                             float tMax, TraceCounters& c) {
+  return crossedSlot(s, prims, laneRayOf(ray, tMin, tMax), c) >= 0;
 }
 
 }  // namespace paprsek::fast

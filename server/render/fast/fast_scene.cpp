@@ -90,10 +90,23 @@ fast::SphereColumns sphereColumns(std::span<const fast::PackedPrimitive> packed)
   return s;
 }
 
-/// The BVH, with the primitives moved into its leaf order and spheres and
-/// triangles packed for the packet kernels.
-void buildBvh(Part& part, std::span<const Aabb> boxes) {
-  BvhOptions options;
+/// Whether the part's spheres get columns (sphereColumns): many spheres
+/// and nothing else, their terms precomputed.
+bool keepsColumns(const Part& part) {
+  return part.precomputed && part.bounded.size() > fast::kManyPrimitives &&
+         std::all_of(part.bounded.begin(), part.bounded.end(),
+                     [](const Primitive& p) { return p.kind == Kind::Sphere; });
+}
+
+/// The BVH's largest leaves for the part.
+int maxLeafSize(const Part& part) {
+  // A ray reaching a leaf of spheres in columns tests sixteen at a time: a
+  // larger leaf costs it little, a deeper tree a wait on memory per level.
+  // paprsek-bench --section objects, a million spheres on 2 threads: the
+  // image's rays 16.2 ms with leaves of 8, 13.3 ms with 48 (and sixteen
+  // spheres a chunk instead of eight); leaves of 4 to 32 slower.
+  constexpr int kColumnLeaf = 48;
+  if (keepsColumns(part)) return kColumnLeaf;
   // A part whose packed primitives outgrow the caches (40 bytes each) waits
   // on memory for every level it walks: leaves of up to eight make its tree
   // shallower. paprsek-bench --section mesh: the generated 1M-triangle
@@ -102,7 +115,14 @@ void buildBvh(Part& part, std::span<const Aabb> boxes) {
   // with 8 (0.82x to 0.75x), so smaller parts keep 4.
   constexpr size_t kLargePart = size_t(1) << 17;
   constexpr int kLargePartLeaf = 8;
-  if (boxes.size() > kLargePart) options.maxLeafSize = kLargePartLeaf;
+  return part.bounded.size() > kLargePart ? kLargePartLeaf : BvhOptions{}.maxLeafSize;
+}
+
+/// The BVH, with the primitives moved into its leaf order and spheres and
+/// triangles packed for the packet kernels.
+void buildBvh(Part& part, std::span<const Aabb> boxes) {
+  BvhOptions options;
+  options.maxLeafSize = maxLeafSize(part);
   part.bvh = Bvh::build(boxes, options);
   // In place, cycle by cycle: bounded[slot] = old bounded[order[slot]]
   // (a second array of a million primitives costs more in page faults).
@@ -125,8 +145,7 @@ void buildBvh(Part& part, std::span<const Aabb> boxes) {
   part.wide = WideBvh::collapse(part.bvh);
   packPrimitives(part);
   part.allSpheres = part.spheres.size() == part.packed.size();
-  if (part.allSpheres && part.precomputed && part.packed.size() > fast::kManyPrimitives)
-    part.columns = sphereColumns(part.packed);
+  if (keepsColumns(part)) part.columns = sphereColumns(part.packed);
   part.testWhole = part.packed.size() <= fast::kTestWholeLimit &&
                    std::all_of(part.packed.begin(), part.packed.end(), [](const auto& p) {
                      return p.kind != fast::PackedPrimitive::Other;

@@ -112,7 +112,7 @@ void FastScene::intersect(RayPacket<N>& r, vmask<N> active, TraceCounters& c) co
       continue;
     }
     forEachLeaf(part, r, active, [&](LeafSlots prims, vmask<N> reach) {
-      if (fast::fewLanes<N>(part.columns, reach)) {
+      if (fast::fewLanes<N>(part.columns, reach, prims)) {
         fast::nearestInColumns(part.columns, pi, prims, r, reach, c,
                                [](const fast::ColumnChunk& s, const fast::LaneRay& ray, float& t) {
                                  return fast::nearestHit(s, ray, t);
@@ -193,7 +193,7 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
     const RayPacket<N>& walked = fromEnds.value_or(false) ? reversed : r;
     forEachLeaf(part, walked, open, [&](LeafSlots prims, vmask<N> reach) {
       const vmask<N> unblocked = reach && !blocked;
-      if (fast::fewLanes<N>(part.columns, unblocked)) {
+      if (fast::fewLanes<N>(part.columns, unblocked, prims)) {
         blocked = blocked ||
                   fast::blockedInColumns(part.columns, pi, prims, walked, unblocked, blocker, c);
         return blocked;

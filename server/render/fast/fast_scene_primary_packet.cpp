@@ -99,22 +99,25 @@ void FastScene::intersectPrimary(RayPacket<N>& r, vmask<N> active, const Primary
       continue;
     }
     auto leaf = [&](LeafSlots prims, vmask<N> reach) {
-      if (f.eyeRelative && fast::fewLanes<N>(part.columns, reach))
+      if (!fast::fewLanes<N>(part.columns, reach, prims))
+        for (uint32_t index : prims) test.bounded(part, pi, index, r, reach);
+      else if (f.eyeRelative)
         fast::nearestInColumns(part.columns, pi, prims, r, reach, c,
                                [&](const fast::ColumnChunk& s, const fast::LaneRay& ray, float& t) {
                                  return fast::nearestEyeHit(s, f.eye, ray, t);
                                });
       else
-        for (uint32_t index : prims) test.bounded(part, pi, index, r, reach);
+        fast::nearestInColumns(part.columns, pi, prims, r, reach, c,
+                               [](const fast::ColumnChunk& s, const fast::LaneRay& ray, float& t) {
+                                 return fast::nearestHit(s, ray, t);
+                               });
       return vmask<N>(false);
     };
-    if (f.eyeRelative && !part.columns.empty())
-      fast::forEachLeaf(part, r, active, leaf, fast::PrefetchColumns{&part.columns});
-    else if (f.eyeRelative && part.precomputed && part.allSpheres)
+    if (f.eyeRelative && part.columns.empty() && part.precomputed && part.allSpheres)
       fast::forEachLeaf(part, r, active, leaf,
                         fast::PrefetchSlots<fast::EyeSphere>{f.spheres[pi].data()});
     else
-      fast::forEachLeaf(part, r, active, leaf);
+      fast::forEachLeaf(part, r, active, leaf);  // the columns where the part has them
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include "render/accel/kdtree_traverse.h"
 #include "render/accel/wide_traverse_ray.h"
+#include "render/fast/column_kernels.h"
 #include "render/fast/fast_scene_impl.h"
 #include "render/fast/kernels.h"
 
@@ -29,6 +30,14 @@ bool FastScene::intersectPart(int pi, const Ray& ray, float tMin, PrimHit& hit,
   const Part& part = *impl_->parts[pi];
   bool found = false;
   float tMax = hit.t;
+  if (!part.columns.empty()) {  // a BVH's parts in leaf order
+    wideTraverseRay(part.wide, ray, tMin, tMax, [&](LeafSlots prims, float& limit) {
+      found |= fast::nearestInColumns(part.columns, pi, prims, ray, tMin, hit, c);
+      limit = hit.t;
+      return false;
+    });
+    return found;
+  }
   traverse(part, ray, tMin, tMax, [&](auto prims, float& limit) {
     for (uint32_t index : prims)
       found |= fast::testPrimitive(part.bounded[index], fast::primitiveId(pi, false, index), ray,
@@ -44,6 +53,12 @@ bool FastScene::occludedPart(int pi, const Ray& ray, float tMin, float tMax,
   const Part& part = *impl_->parts[pi];
   bool hit = false;
   float limit = tMax;
+  if (!part.columns.empty()) {
+    wideTraverseRay(part.wide, ray, tMin, limit, [&](LeafSlots prims, float&) {
+      return hit = fast::crossedInColumns(part.columns, prims, ray, tMin, tMax, c);
+    });
+    return hit;
+  }
   traverse(part, ray, tMin, limit, [&](auto prims, float&) {
     for (uint32_t index : prims)
       if (fast::occludesPrimitive(part.bounded[index], ray, tMin, tMax, c)) return hit = true;

@@ -11,7 +11,7 @@ namespace paprsek::fast {
 /// Padded with kWidth entries more so that a leaf's last chunk loads
 /// whole; the padding's lanes are masked off.
 struct SphereColumns {
-  static constexpr int kWidth = 8;
+  static constexpr int kWidth = 16;
   std::vector<float> x, y, z, r2;
 
   bool empty() const { return x.empty(); }

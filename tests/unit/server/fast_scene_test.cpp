@@ -7,7 +7,10 @@
 #include <random>
 
 #include "render/core/camera.h"
+#include "render/core/tracer.h"
 #include "render/scene/scene_loader.h"
+
+#include "many_spheres.h"
 
 namespace paprsek {
 namespace {
@@ -40,12 +43,12 @@ struct Agreement {
   int rays = 0, hitMismatch = 0, objectMismatch = 0, tMismatch = 0, occludedMismatch = 0;
 };
 
-Agreement compare(const Scene& scene, double time, AccelKind accel) {
+Agreement compare(const Scene& scene, double time, AccelKind accel, int rays = 4000) {
   World world(scene, time);
   FastScene fast(world, {accel});
   Agreement a;
   TraceCounters c;
-  for (const Ray& ray : sampleRays(scene, 4000, 7)) {
+  for (const Ray& ray : sampleRays(scene, rays, 7)) {
     ++a.rays;
     auto ref = world.intersect(ray, 0, kInf, c);
     PrimHit hit;
@@ -83,6 +86,37 @@ TEST_P(FastSceneAgrees, WithTheReferenceWorld) {
 INSTANTIATE_TEST_SUITE_P(Shipped, FastSceneAgrees,
                          testing::Values("spheres", "mirrors", "textured", "csg", "glass", "mesh"),
                          [](const auto& param) { return std::string(param.param); });
+
+// Past fast::kManyPrimitives spheres a ray tests a leaf's spheres side by
+// side, from columns of their centres and radii: nearest hits, and shadow
+// rays from them to the light, as the reference finds them.
+TEST(FastScene, ManySmallSpheresAgreeWithTheReferenceWorld) {
+  const Scene scene = test::manySpheres(40000);
+  Agreement a = compare(scene, 0, AccelKind::Bvh, 1000);
+  EXPECT_EQ(a.hitMismatch, 0);
+  EXPECT_LE(a.objectMismatch, a.rays / 1000);
+  EXPECT_LE(a.tMismatch, a.rays / 1000);
+  EXPECT_EQ(a.occludedMismatch, 0);
+
+  World world(scene, 0);
+  FastScene fast(world, {});
+  const Vec3 light = world.lights().at(0).position;
+  TraceCounters c;
+  int shadows = 0, blocked = 0, mismatches = 0;
+  for (const Ray& ray : sampleRays(scene, 1000, 9)) {
+    auto hit = world.intersect(ray, 0, kInf, c);
+    if (!hit || hit->object == 0) continue;  // the floor
+    const Vec3 from = ray.origin + ray.dir * hit->t + hit->normal * kRayEpsilon;
+    const float distance = length(light - from);
+    const Ray shadow{from, (light - from) / distance};
+    const bool reference = world.occluded(shadow, 0, distance, c);
+    ++shadows, blocked += reference;
+    mismatches += fast.occluded(shadow, 0, distance, c) != reference;
+  }
+  EXPECT_GT(blocked, shadows / 10);
+  EXPECT_LT(blocked, shadows);
+  EXPECT_EQ(mismatches, 0) << "of " << shadows << " shadow rays";
+}
 
 TEST(FastScene, SharesTheStaticPartBetweenFrames) {
   Scene scene = loadScene(kScenes / "mirrors.json");
