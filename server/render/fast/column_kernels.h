@@ -37,10 +37,28 @@ PAPRSEK_SIMD_INLINE bool fewLanes(const SphereColumns& s, vmask<N> lanes, LeafSl
 }
 
 /// One ray with its values on every lane, for the sphere kernels
-/// (sphereHitsOf and the like) against a chunk of spheres.
+/// (sphereHitsOf and the like) against a chunk of spheres, and the
+/// reciprocal of its direction squared, which spares them a division per
+/// lane (overLength2).
 struct LaneRay {
-  ColumnLanes ox, oy, oz, dx, dy, dz, tMin, tMax;
+  ColumnLanes ox, oy, oz, dx, dy, dz, tMin, tMax, invLength2;
+
+  LaneRay(float x, float y, float z, float u, float v, float w, float near, float far)
+      : ox(x),
+        oy(y),
+        oz(z),
+        dx(u),
+        dy(v),
+        dz(w),
+        tMin(near),
+        tMax(far),
+        invLength2(1 / (u * u + v * v + w * w)) {}
 };
+
+PAPRSEK_SIMD_INLINE ColumnLanes overLength2(const LaneRay& r, const ColumnLanes& x,
+                                            const ColumnLanes&) {
+  return x * r.invLength2;
+}
 
 /// A single ray on every lane.
 inline LaneRay laneRayOf(const Ray& r, float tMin, float tMax) {

@@ -18,6 +18,13 @@ namespace paprsek::fast {
 template <class R>
 using RayVector = std::remove_cvref_t<decltype(std::declval<R>().ox)>;
 
+/// x / a for a = the rays' direction squared: a division per lane, unless
+/// the ray type knows 1 / a (one ray on every lane, column_kernels.h).
+template <class R, class V>
+PAPRSEK_SIMD_INLINE V overLength2(const R&, const V& x, const V& a) {
+  return x / a;
+}
+
 /// Of a sphere's two roots per lane, the nearer one in (tMin, tMax) into
 /// `t`; returns the lanes of `hit` that have one.
 template <class R, class V>
@@ -39,7 +46,7 @@ PAPRSEK_SIMD_INLINE typename V::mask_type sphereHitsOf(const R& r, const S& cx, 
   const V ocx = r.ox - cx, ocy = r.oy - cy, ocz = r.oz - cz;
   const V a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
   const V b = ocx * r.dx + ocy * r.dy + ocz * r.dz;
-  const V s = b / a;
+  const V s = overLength2(r, b, a);
   const V lx = ocx - r.dx * s, ly = ocy - r.dy * s, lz = ocz - r.dz * s;
   const V disc = a * (radius2 - (lx * lx + ly * ly + lz * lz));
   typename V::mask_type hit = disc >= 0;
@@ -49,8 +56,8 @@ PAPRSEK_SIMD_INLINE typename V::mask_type sphereHitsOf(const R& r, const S& cx, 
   const V sq = stdx::sqrt(vmax(disc, V(0.0f)));
   V q = sq - b;
   where(b > 0, q) = -(b + sq);
-  V t0 = q / a, t1 = c / q;
-  where(disc == 0, t0) = -b / a;
+  V t0 = overLength2(r, q, a), t1 = c / q;
+  where(disc == 0, t0) = -s;
   where(disc == 0, t1) = t0;
   return nearestRoot(r, hit, t0, t1, t);
 }
@@ -73,7 +80,7 @@ PAPRSEK_SIMD_INLINE typename V::mask_type sphereCrossedOf(const R& r, const S& c
   const V ocx = r.ox - cx, ocy = r.oy - cy, ocz = r.oz - cz;
   const V a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
   const V b = ocx * r.dx + ocy * r.dy + ocz * r.dz;
-  const V s = b / a;  // the closest approach is at t = -s
+  const V s = overLength2(r, b, a);  // the closest approach is at t = -s
   const V lx = ocx - r.dx * s, ly = ocy - r.dy * s, lz = ocz - r.dz * s;
   const typename V::mask_type near = lx * lx + ly * ly + lz * lz <= radius2;  // disc >= 0
   if (stdx::none_of(near)) return near;

@@ -34,10 +34,8 @@ struct PrefetchSlots {
 struct PrefetchColumns {
   const SphereColumns* columns;
   void operator()(uint32_t first, uint32_t count) const {
-    for (const std::vector<float>* c : {&columns->x, &columns->y, &columns->z, &columns->r2}) {
-      __builtin_prefetch(c->data() + first);
-      __builtin_prefetch(c->data() + first + count - 1);
-    }
+    for (const std::vector<float>* c : {&columns->x, &columns->y, &columns->z, &columns->r2})
+      PrefetchSlots<float>{c->data()}(first, count);
   }
 };
 
@@ -62,11 +60,14 @@ void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafF
     bvhTraversePacket(part.bvh, p, r.tMin, r.tMax, active, leaf);
 }
 
-/// forEachLeaf prefetching the packed primitives of the leaves it pushes.
+/// forEachLeaf prefetching what the leaves' tests read: the sphere columns
+/// where the part has them, else the packed primitives.
 template <int N, class LeafFn>
 void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
-  forEachLeaf(part, r, active, std::forward<LeafFn>(leaf),
-              PrefetchSlots<PackedPrimitive>{part.packed.data()});
+  if (!part.columns.empty())
+    forEachLeaf(part, r, active, leaf, PrefetchColumns{&part.columns});
+  else
+    forEachLeaf(part, r, active, leaf, PrefetchSlots<PackedPrimitive>{part.packed.data()});
 }
 
 }  // namespace paprsek::fast
