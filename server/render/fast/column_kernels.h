@@ -55,6 +55,7 @@ struct LaneRay {
         invLength2(1 / (u * u + v * v + w * w)) {}
 };
 
+/// x / a by the ray's 1 / a (packet_kernels.h).
 PAPRSEK_SIMD_INLINE ColumnLanes overLength2(const LaneRay& r, const ColumnLanes& x,
                                             const ColumnLanes&) {
   return x * r.invLength2;

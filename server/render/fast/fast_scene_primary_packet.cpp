@@ -117,7 +117,7 @@ void FastScene::intersectPrimary(RayPacket<N>& r, vmask<N> active, const Primary
       fast::forEachLeaf(part, r, active, leaf,
                         fast::PrefetchSlots<fast::EyeSphere>{f.spheres[pi].data()});
     else
-      fast::forEachLeaf(part, r, active, leaf);  // the columns where the part has them
+      fast::forEachLeaf(part, r, active, leaf);
   }
 }
 

@@ -2,8 +2,6 @@
 // The packet walk shared by FastScene's packet queries: the leaves of one
 // part that a packet's active lanes reach.
 
-#include <utility>
-
 #include "render/accel/bvh_traverse.h"
 #include "render/accel/wide_traverse.h"
 #include "render/fast/fast_scene_impl.h"
@@ -30,15 +28,6 @@ struct PrefetchSlots {
   }
 };
 
-/// Prefetches the sphere columns of slots [first, first + count).
-struct PrefetchColumns {
-  const SphereColumns* columns;
-  void operator()(uint32_t first, uint32_t count) const {
-    for (const std::vector<float>* c : {&columns->x, &columns->y, &columns->z, &columns->r2})
-      PrefetchSlots<float>{c->data()}(first, count);
-  }
-};
-
 /// Runs `leaf(slots, reach)` over the leaves the active lanes reach (the
 /// parts are in leaf order: the slots are the primitives' indices): all
 /// primitives at once in a part tested whole, else the wide BVH when the
@@ -60,12 +49,15 @@ void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafF
     bvhTraversePacket(part.bvh, p, r.tMin, r.tMax, active, leaf);
 }
 
-/// forEachLeaf prefetching what the leaves' tests read: the sphere columns
-/// where the part has them, else the packed primitives.
+/// forEachLeaf prefetching the packed primitives of the leaves it pushes,
+/// but in parts with sphere columns, whose leaves' tests read the columns:
+/// those come as soon unasked. paprsek-bench --section objects, a million
+/// spheres: the image's rays 12.5 ms with each pushed leaf's columns
+/// prefetched, 12.2 ms with none.
 template <int N, class LeafFn>
 void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
   if (!part.columns.empty())
-    forEachLeaf(part, r, active, leaf, PrefetchColumns{&part.columns});
+    forEachLeaf(part, r, active, leaf, NoLeafPrefetch{});
   else
     forEachLeaf(part, r, active, leaf, PrefetchSlots<PackedPrimitive>{part.packed.data()});
 }
