@@ -52,8 +52,8 @@ void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafF
 /// forEachLeaf prefetching the packed primitives of the leaves it pushes,
 /// but in parts with sphere columns, whose leaves' tests read the columns:
 /// those come as soon unasked. paprsek-bench --section objects, a million
-/// spheres: the image's rays 12.5 ms with each pushed leaf's columns
-/// prefetched, 12.2 ms with none.
+/// spheres: the image's rays 12.7 ms with each pushed leaf's columns
+/// prefetched, 12.3 ms with none.
 template <int N, class LeafFn>
 void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
   if (!part.columns.empty())
