@@ -98,15 +98,21 @@ bool keepsColumns(const Part& part) {
                      [](const Primitive& p) { return p.kind == Kind::Sphere; });
 }
 
-/// The BVH's largest leaves for the part.
-int maxLeafSize(const Part& part) {
-  // A ray reaching a leaf of spheres in columns tests sixteen at a time: a
-  // larger leaf costs it little, a deeper tree a wait on memory per level.
-  // paprsek-bench --section objects, a million spheres on 2 threads: the
-  // image's rays 16.2 ms with leaves of 8, 13.3 ms with 48 (and sixteen
-  // spheres a chunk instead of eight); leaves of 4 to 32 slower.
-  constexpr int kColumnLeaf = 48;
-  if (keepsColumns(part)) return kColumnLeaf;
+/// How the part's BVH is built: its largest leaves, and the splits tried.
+BvhOptions bvhOptions(const Part& part) {
+  BvhOptions options;
+  if (keepsColumns(part)) {
+    // A ray reaching a leaf of spheres in columns tests sixteen at a time:
+    // a larger leaf costs it little, a deeper tree a wait on memory per
+    // level. paprsek-bench --section objects, a million spheres on 2
+    // threads: the image's rays 16.2 ms with leaves of 8, 13.3 ms with 48
+    // (and sixteen spheres a chunk instead of eight); leaves of 4 to 32
+    // slower. Twice the bins (the builder's most) place those leaves
+    // better: the renderer's frame 13.0 to 12.7 ms (six rounds in turn).
+    options.maxLeafSize = 48;
+    options.bins = 32;
+    return options;
+  }
   // A part whose packed primitives outgrow the caches (40 bytes each) waits
   // on memory for every level it walks: leaves of up to eight make its tree
   // shallower. paprsek-bench --section mesh: the generated 1M-triangle
@@ -114,16 +120,14 @@ int maxLeafSize(const Part& part) {
   // of 4, 0.83-0.84x with 8; the 70k-triangle bunny's shadow rays slower
   // with 8 (0.82x to 0.75x), so smaller parts keep 4.
   constexpr size_t kLargePart = size_t(1) << 17;
-  constexpr int kLargePartLeaf = 8;
-  return part.bounded.size() > kLargePart ? kLargePartLeaf : BvhOptions{}.maxLeafSize;
+  if (part.bounded.size() > kLargePart) options.maxLeafSize = 8;
+  return options;
 }
 
 /// The BVH, with the primitives moved into its leaf order and spheres and
 /// triangles packed for the packet kernels.
 void buildBvh(Part& part, std::span<const Aabb> boxes) {
-  BvhOptions options;
-  options.maxLeafSize = maxLeafSize(part);
-  part.bvh = Bvh::build(boxes, options);
+  part.bvh = Bvh::build(boxes, bvhOptions(part));
   // In place, cycle by cycle: bounded[slot] = old bounded[order[slot]]
   // (a second array of a million primitives costs more in page faults).
   const std::span<const uint32_t> order = part.bvh.order();
