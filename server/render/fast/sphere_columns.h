@@ -11,6 +11,8 @@ namespace paprsek::fast {
 /// Padded with kWidth entries more so that a leaf's last chunk loads
 /// whole; the padding's lanes are masked off.
 struct SphereColumns {
+  // Spheres a chunk: one AVX-512 register (two AVX ones). Chosen with the
+  // leaves of up to 48 (fast_scene.cpp, bvhOptions), on AVX-512.
   static constexpr int kWidth = 16;
   std::vector<float> x, y, z, r2;
 
