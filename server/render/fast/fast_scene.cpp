@@ -99,9 +99,10 @@ bool keepsColumns(const Part& part) {
 }
 
 /// How the part's BVH is built: its largest leaves, and the splits tried.
-BvhOptions bvhOptions(const Part& part) {
+/// `columns`: the part keeps its spheres as columns (keepsColumns).
+BvhOptions bvhOptions(const Part& part, bool columns) {
   BvhOptions options;
-  if (keepsColumns(part)) {
+  if (columns) {
     // A ray reaching a leaf of spheres in columns tests sixteen at a time:
     // a larger leaf costs it little, a deeper tree a wait on memory per
     // level. paprsek-bench --section objects, a million spheres on 2
@@ -127,7 +128,8 @@ BvhOptions bvhOptions(const Part& part) {
 /// The BVH, with the primitives moved into its leaf order and spheres and
 /// triangles packed for the packet kernels.
 void buildBvh(Part& part, std::span<const Aabb> boxes) {
-  part.bvh = Bvh::build(boxes, bvhOptions(part));
+  const bool columns = keepsColumns(part);
+  part.bvh = Bvh::build(boxes, bvhOptions(part, columns));
   // In place, cycle by cycle: bounded[slot] = old bounded[order[slot]]
   // (a second array of a million primitives costs more in page faults).
   const std::span<const uint32_t> order = part.bvh.order();
@@ -149,7 +151,7 @@ void buildBvh(Part& part, std::span<const Aabb> boxes) {
   part.wide = WideBvh::collapse(part.bvh);
   packPrimitives(part);
   part.allSpheres = part.spheres.size() == part.packed.size();
-  if (keepsColumns(part)) part.columns = sphereColumns(part.packed);
+  if (columns) part.columns = sphereColumns(part.packed);
   part.testWhole = part.packed.size() <= fast::kTestWholeLimit &&
                    std::all_of(part.packed.begin(), part.packed.end(), [](const auto& p) {
                      return p.kind != fast::PackedPrimitive::Other;
