@@ -53,7 +53,8 @@ void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafF
 /// but in parts with sphere columns, whose leaves' tests read the columns:
 /// those come as soon unasked. paprsek-bench --section objects, a million
 /// spheres: the image's rays 12.7 ms with each pushed leaf's columns
-/// prefetched, 12.3 ms with none.
+/// prefetched, 12.3 ms with none; prefetching only the next leaf on the
+/// stack as a leaf is taken off it, 12.95 against 12.65 ms for the frame.
 template <int N, class LeafFn>
 void forEachLeaf(const Part& part, const RayPacket<N>& r, vmask<N> active, LeafFn&& leaf) {
   if (!part.columns.empty())

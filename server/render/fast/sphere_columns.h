@@ -10,6 +10,15 @@ namespace paprsek::fast {
 
 /// Padded with kWidth entries more so that a leaf's last chunk loads
 /// whole; the padding's lanes are masked off.
+///
+/// Measured and not kept (paprsek-bench --section objects, a million
+/// spheres, rounds in turn): a coarse copy of sixteen spheres to a cache
+/// line (a byte per coordinate and radius, conservative) with only the
+/// spheres it could not rule out tested exactly made the frame 15.6 ms
+/// instead of 12.7 ms: the exact test waits on a second cache miss after
+/// the first, where the columns' lines are all fetched at once. Leaves
+/// starting on a cache line (gaps between them): no faster, 12.65 against
+/// 12.75 ms.
 struct SphereColumns {
   // Spheres a chunk: one AVX-512 register (two AVX ones). Chosen with the
   // leaves of up to 48 (fast_scene.cpp, bvhOptions), on AVX-512.
