@@ -21,24 +21,6 @@ namespace {
 constexpr uint8_t kMagic[4] = {'P', 'G', 'R', 'D'};
 // 2: samples predicted; 3: traced pixels too; 4: textured samples' depth.
 constexpr uint8_t kVersion = 4;
-constexpr float kFixedScale = 4096.0f;
-
-/// std::lround (halves away from zero) of a magnitude below 2^31, without
-/// the library call and without a branch on the fraction, which no
-/// predictor guesses: every sample a renderer makes is quantised, eleven
-/// values each. Adding the float just below a half rounds exactly as
-/// std::round does (checked on every float), where adding a half would
-/// round 0.49999997 up.
-constexpr float kJustBelowHalf = 0.49999997f;
-int32_t roundMagnitude(float a) { return int32_t(a + kJustBelowHalf); }
-
-constexpr float kCoordinateScale = 65536.0f;
-int32_t coordinateToFixed(float t) {
-  const float x = std::clamp(t, -16383.0f, 16383.0f) * kCoordinateScale;
-  const int32_t magnitude = roundMagnitude(std::fabs(x));
-  return x < 0 ? -magnitude : magnitude;
-}
-
 uint16_t toFixed(float c) { return uint16_t(std::lround(quantizeChannel(c) * kFixedScale)); }
 float fromFixed(uint16_t v) { return float(v) / kFixedScale; }
 
@@ -249,24 +231,6 @@ void decodeTexturing(const std::vector<Predictor>& predictors, const SampleSecti
 }
 
 }  // namespace
-
-float quantizeChannel(float c) {
-  // In this order std::max gives 0 for NaN too.
-  const float fixed = std::min(65535.0f, std::max(0.0f, c * kFixedScale));
-  return float(roundMagnitude(fixed)) / kFixedScale;
-}
-
-Rgb quantize(Rgb c) { return {quantizeChannel(c.r), quantizeChannel(c.g), quantizeChannel(c.b)}; }
-
-float quantizeCoordinate(float t) {
-  if (!(t == t)) return 0;
-  return float(coordinateToFixed(t)) / kCoordinateScale;
-}
-
-float quantizeDepth(float z) {
-  constexpr float kNearest = 1 / kCoordinateScale;
-  return quantizeCoordinate(z > kNearest ? z : kNearest);  // NaN too
-}
 
 std::vector<uint8_t> encodeGrid(const GridFrame& g) {
   if (auto error = validate(g)) throw GridCodecError("grid: " + *error);

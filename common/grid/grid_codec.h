@@ -13,19 +13,9 @@
 
 #include "grid/grid_frame.h"
 #include "grid/parallel_pair.h"
+#include "grid/quantize.h"
 
 namespace paprsek::grid {
-
-/// Colour channels travel as unsigned 12.4 fixed point: 1/4096 steps in
-/// [0, 16). The renderer stores sample colours quantised like this, so the
-/// grid it reconstructs itself is the one every receiver reconstructs.
-float quantizeChannel(float c);
-Rgb quantize(Rgb c);
-/// Texture coordinates travel as signed 16.16 fixed point, clamped to
-/// +-16383 (textures repeat long before that).
-float quantizeCoordinate(float t);
-/// View depths travel like coordinates, clamped to [1/65536, 16383]: never 0.
-float quantizeDepth(float z);
 
 /// Thrown on input that is not a well-formed grid; the message says what.
 class GridCodecError : public std::runtime_error {
