@@ -16,9 +16,14 @@ namespace paprsek::fast {
 /// line (a byte per coordinate and radius, conservative) with only the
 /// spheres it could not rule out tested exactly made the frame 15.6 ms
 /// instead of 12.7 ms: the exact test waits on a second cache miss after
-/// the first, where the columns' lines are all fetched at once. Leaves
-/// starting on a cache line (gaps between them): no faster, 12.65 against
-/// 12.75 ms.
+/// the first, where the columns' lines are all fetched at once; with two
+/// bytes a value and an inner radius as well, so that shadow rays need
+/// the exact sphere only within a hair of its surface, primary rays still
+/// lost a sixth (22 to 23 Mrays/s against 27.4, the machine loaded).
+/// Leaves starting on a cache line (gaps between them): no faster, 12.65
+/// against 12.75 ms. Eye rays tested chunk by chunk, each chunk's
+/// eye-relative terms worked out once for all the lanes reaching the leaf:
+/// 12.85 against 12.70 ms.
 struct SphereColumns {
   // Spheres a chunk: one AVX-512 register (two AVX ones). Chosen with the
   // leaves of up to 48 (fast_scene.cpp, bvhOptions), on AVX-512.
