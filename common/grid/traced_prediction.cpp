@@ -8,7 +8,7 @@
 #endif
 
 #include "grid/cell_geometry.h"
-#include "grid/grid_codec.h"
+#include "grid/quantize.h"
 
 namespace paprsek::grid {
 namespace {

@@ -6,7 +6,7 @@
 #include <type_traits>
 
 #include "grid/cell_geometry.h"
-#include "grid/grid_codec.h"
+#include "grid/quantize.h"
 #include "grid/reconstruct.h"
 #include "render/fast/fast_queries.h"
 #include "render/subsample/cell_fill.h"
