@@ -293,7 +293,9 @@ def lights_plot(recs, plots):
 def accel_section(report, plots):
     out = ["## BVH against KD-tree\n\n",
            "FastScene built with each structure; the same primary rays and shadow rays (to the "
-           "scene's first light) through each, checked against the reference tracer.\n\n"]
+           "scene's first light) through each, checked against the reference tracer. The "
+           "renderer's frames below have light buffers off, so that their shadow rays walk the "
+           "structure too.\n\n"]
     builds = records(report, "accel", "build")
     if builds:
         out.append(table(["scene", "structure", "primitives", "build ms"],

@@ -23,10 +23,12 @@ constexpr float kShadowEpsilon = 1e-3f;  // scene units: the shipped scenes are 
 // ---------------------------------------------------------------------------
 // SETTINGS PLUG-IN (accel): the renderer with each structure
 // (RenderSettings::accel); a new structure or option is one more line.
+// Light buffers off, so that shadow rays walk the structure too.
 // ---------------------------------------------------------------------------
 std::vector<Variant> accelVariants() {
-  return {{"BVH (default)", [](RenderSettings& s) { s.accel = AccelKind::Bvh; }},
-          {"KD-tree", [](RenderSettings& s) { s.accel = AccelKind::KdTree; }}};
+  return {{"BVH", [](RenderSettings& s) { s.accel = AccelKind::Bvh, s.lightBuffers = false; }},
+          {"KD-tree",
+           [](RenderSettings& s) { s.accel = AccelKind::KdTree, s.lightBuffers = false; }}};
 }
 
 struct Built {

@@ -15,12 +15,13 @@ constexpr const char* kSection = "lights";
 
 // With and without the shadow techniques (the shadow cache is off by
 // default, so "no shadow techniques" is the default without shadow
-// volumes). "shadow rays off" is the floor: no shadow work at all.
+// volumes and light buffers). "shadow rays off" is the floor: no shadow
+// work at all.
 std::vector<Variant> lightVariants() {
-  return {
-      {"default", nullptr},
-      {"no shadow techniques", [](RenderSettings& s) { s.shadowCache = s.shadowVolumes = false; }},
-      {"shadow rays off", [](RenderSettings& s) { s.shadows = false; }}};
+  return {{"default", nullptr},
+          {"no shadow techniques",
+           [](RenderSettings& s) { s.shadowCache = s.shadowVolumes = s.lightBuffers = false; }},
+          {"shadow rays off", [](RenderSettings& s) { s.shadows = false; }}};
 }
 
 }  // namespace

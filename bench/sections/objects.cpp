@@ -31,7 +31,8 @@ constexpr float kShadowEpsilon = 1e-4f;
 // ---------------------------------------------------------------------------
 std::vector<Variant> objectVariants() {
   return {{"default", nullptr},
-          {"no screen bounds", [](RenderSettings& s) { s.screenBounds = false; }}};
+          {"no screen bounds", [](RenderSettings& s) { s.screenBounds = false; }},
+          {"no light buffers", [](RenderSettings& s) { s.lightBuffers = false; }}};
 }
 
 struct CountResult {

@@ -27,6 +27,7 @@ std::vector<Variant> techniqueVariants() {
        [](RenderSettings& s) { s.precompute = s.eyeAtOrigin = s.screenBounds = false; }},
       {"shadow cache on", [](RenderSettings& s) { s.shadowCache = true; }},
       {"no shadow volumes", [](RenderSettings& s) { s.shadowVolumes = false; }},
+      {"no light buffers", [](RenderSettings& s) { s.lightBuffers = false; }},
       {"KD-tree", [](RenderSettings& s) { s.accel = AccelKind::KdTree; }},
       {"packets x8", [](RenderSettings& s) { s.packetWidth = 8; }},
       {"packets x4", [](RenderSettings& s) { s.packetWidth = 4; }},

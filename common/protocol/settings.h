@@ -38,6 +38,7 @@ enum class SettingKey : uint16_t {
   Precompute = 0x0015,
   EyeAtOrigin = 0x0016,
   ScreenBounds = 0x0017,
+  LightBuffers = 0x0018,
   // renderer: adaptive subsampling (thesis 3.2.1)
   Subsample = 0x0020,
   GridWidth = 0x0021,
@@ -84,6 +85,7 @@ struct SessionSettings {
   bool precompute = true;
   bool eyeAtOrigin = true;
   bool screenBounds = true;
+  bool lightBuffers = true;
 
   bool subsample = false;
   int gridWidth = 80;

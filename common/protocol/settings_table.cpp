@@ -104,6 +104,7 @@ const std::array kSettings{
     boolean(K::Precompute, "precompute", field<&S::precompute>()),
     boolean(K::EyeAtOrigin, "eye_at_origin", field<&S::eyeAtOrigin>()),
     boolean(K::ScreenBounds, "screen_bounds", field<&S::screenBounds>()),
+    boolean(K::LightBuffers, "light_buffers", field<&S::lightBuffers>()),
     boolean(K::Subsample, "subsample", field<&S::subsample>()),
     integer(K::GridWidth, "grid_width", 1, kMaxGridDimension, field<&S::gridWidth>()),
     integer(K::GridHeight, "grid_height", 1, kMaxGridDimension, field<&S::gridHeight>()),

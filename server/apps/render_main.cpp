@@ -162,6 +162,7 @@ int run(const Options& o) {
   s.packetWidth = o.packet;
   s.shadowCache = o.techniques.shadowCache;
   s.shadowVolumes = o.techniques.shadowVolumes;
+  s.lightBuffers = o.techniques.lightBuffers;
   s.precompute = o.techniques.precompute;
   s.eyeAtOrigin = o.techniques.eyeAtOrigin;
   s.screenBounds = o.techniques.screenBounds;
@@ -203,6 +204,8 @@ void addTechniqueOptions(CLI::App& app, Options& o) {
   add("--shadow-cache", t.shadowCache, "Test each light's last occluder first (3.1.5)");
   add("--shadow-volumes", t.shadowVolumes,
       "Skip occluders that cannot lie between light and point (3.1.5)");
+  add("--light-buffers", t.lightBuffers,
+      "Shadow rays among many spheres look them up in a light buffer per light");
   add("--precompute", t.precompute, "Per-primitive constants once per frame, not per test (3.1.1)");
   add("--eye-at-origin", t.eyeAtOrigin,
       "Primary packets with the eye at the origin, origin terms per frame (3.1.2)");

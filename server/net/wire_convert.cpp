@@ -52,6 +52,7 @@ RenderSettings toRenderSettings(const proto::SessionSettings& s, const Scene& sc
   r.packetWidth = s.packetWidth;
   r.shadowCache = s.shadowCache;
   r.shadowVolumes = s.shadowVolumes;
+  r.lightBuffers = s.lightBuffers;
   r.precompute = s.precompute;
   r.eyeAtOrigin = s.eyeAtOrigin;
   r.screenBounds = s.screenBounds;

@@ -37,9 +37,10 @@ TEST(WireConvert, FrameSettings) {
 }
 
 TEST(WireConvert, Techniques) {
-  RenderSettings r = converted({"tracer=reference", "accel=kdtree", "packet_width=8",
-                                "shadow_cache=true", "shadow_volumes=false", "precompute=false",
-                                "eye_at_origin=false", "screen_bounds=false"});
+  RenderSettings r =
+      converted({"tracer=reference", "accel=kdtree", "packet_width=8", "shadow_cache=true",
+                 "shadow_volumes=false", "precompute=false", "eye_at_origin=false",
+                 "screen_bounds=false", "light_buffers=false"});
   EXPECT_EQ(r.tracer, TracerKind::Reference);
   EXPECT_EQ(r.accel, AccelKind::KdTree);
   EXPECT_EQ(r.packetWidth, 8);
@@ -48,9 +49,10 @@ TEST(WireConvert, Techniques) {
   EXPECT_FALSE(r.precompute);
   EXPECT_FALSE(r.eyeAtOrigin);
   EXPECT_FALSE(r.screenBounds);
-  RenderSettings back =
-      converted({"tracer=fast", "accel=bvh", "shadow_cache=false", "shadow_volumes=true",
-                 "precompute=true", "eye_at_origin=true", "screen_bounds=true"});
+  EXPECT_FALSE(r.lightBuffers);
+  RenderSettings back = converted({"tracer=fast", "accel=bvh", "shadow_cache=false",
+                                   "shadow_volumes=true", "precompute=true", "eye_at_origin=true",
+                                   "screen_bounds=true", "light_buffers=true"});
   EXPECT_EQ(back.tracer, TracerKind::Fast);
   EXPECT_EQ(back.accel, AccelKind::Bvh);
   EXPECT_FALSE(back.shadowCache);
@@ -58,6 +60,7 @@ TEST(WireConvert, Techniques) {
   EXPECT_TRUE(back.precompute);
   EXPECT_TRUE(back.eyeAtOrigin);
   EXPECT_TRUE(back.screenBounds);
+  EXPECT_TRUE(back.lightBuffers);
 }
 
 TEST(WireConvert, Subsampling) {

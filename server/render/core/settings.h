@@ -37,6 +37,10 @@ struct RenderSettings {
   // with a BVH and shadow volumes it costs more tests than it saves.
   bool shadowCache = false;
   bool shadowVolumes = true;  // skip occluders that cannot lie between light and point (3.1.5)
+  // Shadow rays to a light look up the scene's many spheres in that
+  // light's light buffer (render/fast/light_buffer.h) instead of walking
+  // the BVH; scenes of a few spheres, or of other shapes, have none.
+  bool lightBuffers = true;
   // The packet kernels read per-primitive constants (triangle edges, sphere
   // radius squared and inverse, plane offsets, the eye-relative terms)
   // worked out once per frame, not at every test (3.1.1).

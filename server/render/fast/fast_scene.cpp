@@ -217,8 +217,30 @@ FastScene::FastScene(const World& world, const FastOptions& options, const FastS
   impl_->manyPrimitives =
       impl_->parts[0]->bounded.size() + impl_->parts[1]->bounded.size() > fast::kManyPrimitives;
   for (const LightAt& light : world.lights()) impl_->lights.push_back(light.position);
+  buildLightBuffers(reuse ? previous : nullptr);
   impl_->buildMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void FastScene::buildLightBuffers(const FastScene* previous) {
+  const Part& part = *impl_->parts[0];
+  if (!part.allSpheres || part.bounded.size() < fast::kLightBufferMinSpheres) return;
+  std::vector<fast::LightBuffer::Sphere> spheres;
+  for (size_t li = 0; li < impl_->lights.size(); ++li) {
+    const Vec3 light = impl_->lights[li];
+    std::shared_ptr<const fast::LightBuffer> buffer;
+    // The static part is shared with the previous frame: so is the buffer
+    // of a light that has not moved.
+    if (previous && li < previous->impl_->lightBuffers.size() &&
+        previous->impl_->lights[li] == light)
+      buffer = previous->impl_->lightBuffers[li];
+    if (!buffer) {
+      if (spheres.empty())
+        for (const Primitive& p : part.bounded) spheres.push_back({p.a.x, p.a.y, p.a.z, p.b.x});
+      buffer = fast::LightBuffer::build(spheres, light);
+    }
+    impl_->lightBuffers.push_back(std::move(buffer));
+  }
 }
 
 FastScene::~FastScene() = default;

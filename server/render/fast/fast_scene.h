@@ -61,6 +61,9 @@ struct ShadowHints {
   /// Planes no ray can cross: bit k for the k-th unbounded primitive of
   /// the two parts in turn (clearPlanes() finds them); skipped.
   uint64_t clearPlanes = 0;
+  /// The index among the world's lights of the light the rays go to: the
+  /// static part answers from that light's buffer where it has one.
+  int lightIndex = -1;
 };
 
 class FastScene {
@@ -135,6 +138,7 @@ class FastScene {
 
  private:
   struct Impl;
+  void buildLightBuffers(const FastScene* previous);
   bool intersectPart(int part, const Ray& ray, float tMin, PrimHit& hit, TraceCounters& c) const;
   bool occludedPart(int part, const Ray& ray, float tMin, float tMax, TraceCounters& c) const;
   template <int N>

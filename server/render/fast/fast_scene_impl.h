@@ -8,6 +8,7 @@
 #include "render/accel/kdtree.h"
 #include "render/accel/wide_bvh.h"
 #include "render/fast/fast_scene.h"
+#include "render/fast/light_buffer.h"
 #include "render/fast/sphere_columns.h"
 #include "render/geometry/mesh.h"
 
@@ -16,6 +17,10 @@ namespace paprsek::fast {
 /// More bounded primitives than a core's cache holds (about 2 MB of them):
 /// past this, the walks and shading wait on memory more than on arithmetic.
 inline constexpr size_t kManyPrimitives = size_t(1) << 15;
+
+/// Static parts of at least this many spheres, and nothing else, get a
+/// light buffer per light.
+inline constexpr size_t kLightBufferMinSpheres = 64;
 
 /// Parts of at most this many packed primitives are tested whole.
 inline constexpr uint32_t kTestWholeLimit = 8;
@@ -95,6 +100,10 @@ struct FastScene::Impl {
   FastOptions options;
   std::shared_ptr<const fast::Part> parts[2];  // static, moving
   std::vector<Vec3> lights;                    // where the world's lights are at this frame
+  // Per light, the light buffer of the static part's spheres (none, or
+  // null for a light, where it has none): shadow rays to that light ask
+  // it instead of walking that part.
+  std::vector<std::shared_ptr<const fast::LightBuffer>> lightBuffers;
   double buildMs = 0;
 
   // More bounded primitives than a core's cache holds (kManyPrimitives):

@@ -5,6 +5,7 @@
 
 #include "render/core/tracer.h"
 #include "render/fast/column_kernels.h"
+#include "render/fast/light_buffer_query.h"
 #include "render/fast/packet_kernels.h"
 #include "render/fast/packet_walk.h"
 
@@ -180,10 +181,19 @@ vmask<N> FastScene::occluded(const RayPacket<N>& r, vmask<N> active, TraceCounte
   }
   RayPacket<N> reversed;
   std::optional<bool> fromEnds;  // worked out for the first part with a walk
+  const auto& buffers = impl_->lightBuffers;
+  const fast::LightBuffer* buffer =
+      size_t(hints.lightIndex) < buffers.size() ? buffers[size_t(hints.lightIndex)].get() : nullptr;
   for (int pi = 0; pi < 2; ++pi) {
     const Part& part = *impl_->parts[pi];
-    const vmask<N> open = active && !blocked;
+    vmask<N> open = active && !blocked;
     if (stdx::none_of(open)) break;
+    if (pi == 0 && buffer) {
+      const vmask<N> answered = open && fast::runsToLight(r, buffer->light());
+      blocked = blocked || fast::blockedInLightBuffer(*buffer, r, answered, c);
+      open = open && !answered;
+      if (stdx::none_of(open)) continue;
+    }
     if (part.accel != AccelKind::Bvh) {
       blocked = blocked || occludedLanes(r, open, pi, c);
       continue;

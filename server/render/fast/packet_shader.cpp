@@ -168,6 +168,7 @@ typename PacketShader<N>::LocalLight PacketShader<N>::shadeLocal(const RayPacket
                                           s.pz + s.nz * kRayEpsilon, lx, ly, lz);
       shadow.tMax = distance - kRayEpsilon;
       ShadowHints hints;
+      if (settings_.lightBuffers) hints.lightIndex = int(li);
       if (settings_.shadowCache) hints.blocker = &lastBlocker_[li];
       if (settings_.shadowVolumes) {
         hints.light = &light.position;

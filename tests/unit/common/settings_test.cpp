@@ -181,8 +181,9 @@ TEST(Settings, ApplyReachesEveryRendererTechnique) {
   for (const char* text :
        {"scale=2", "tracer=reference", "accel=kdtree", "packet_width=4", "shadow_cache=on",
         "shadow_volumes=off", "precompute=off", "eye_at_origin=off", "screen_bounds=off",
-        "subsample=on", "grid_width=40", "grid_height=30", "grid_depth=3", "fill=exact",
-        "edge=fill", "edge_corner_objects_only=true", "contrast=0.25", "stream_mode=grid"})
+        "light_buffers=off", "subsample=on", "grid_width=40", "grid_height=30", "grid_depth=3",
+        "fill=exact", "edge=fill", "edge_corner_objects_only=true", "contrast=0.25",
+        "stream_mode=grid"})
     applySetting(s, parseSettingText(text));
   EXPECT_EQ(s.scale, 2);
   EXPECT_EQ(s.tracer, TracerKind::Reference);
@@ -193,6 +194,7 @@ TEST(Settings, ApplyReachesEveryRendererTechnique) {
   EXPECT_FALSE(s.precompute);
   EXPECT_FALSE(s.eyeAtOrigin);
   EXPECT_FALSE(s.screenBounds);
+  EXPECT_FALSE(s.lightBuffers);
   EXPECT_TRUE(s.subsample);
   EXPECT_EQ(s.gridWidth, 40);
   EXPECT_EQ(s.gridHeight, 30);

@@ -189,6 +189,64 @@ TYPED_TEST(PacketQueries, ShadowVolumesKeepEveryBlockedLane) {
 
 Scene shipped(const char* name) { return loadScene(kScenes / (std::string(name) + ".json")); }
 
+/// Light buffers (ShadowHints::lightIndex) block the lanes the reference
+/// world blocks, but for rounding at the rays' very ends, for rays cast as
+/// the shader casts them, with the light where the scene has it and among
+/// its spheres. With `fewerTests`, they test fewer spheres than the walk.
+template <int N>
+void checkLightBuffers(Scene scene, Vec3 among, bool fewerTests) {
+  const CameraSpec& cs = scene.camera;
+  auto camera = Camera::lookAt(cs.eye, cs.target, cs.up, cs.fovY);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> unit(0, 1), signed1(-1, 1);
+  for (const Vec3 light : {scene.lights.at(0).position, among}) {
+    scene.lights.at(0).position = light;
+    World world(scene, 0);
+    FastScene fast(world, {});
+    TraceCounters primaries, walked, looked, reference;
+    int lanes = 0, blockedLanes = 0, mismatches = 0;
+    for (int block = 0; block < 300; ++block) {
+      RayPacket<N> primary, shadow;
+      const float bx = unit(rng) * 300, by = unit(rng) * 220;
+      for (int lane = 0; lane < N; ++lane)
+        primary.set(lane, camera->ray(bx + float(lane % 4), by + float(lane / 4), 320, 240));
+      fast.intersect(primary, vmask<N>(true), primaries);
+      const vmask<N> hit = toFloatMask<N>(primary.prim != kNoPrimitive);
+      for (int lane = 0; lane < N; ++lane) {
+        const Ray r = primary.ray(lane);
+        const Vec3 point = r.origin + r.dir * (hit[lane] ? float(primary.tMax[lane]) : 1.0f);
+        const Vec3 off = normalize(Vec3{signed1(rng), signed1(rng), signed1(rng)});
+        const float distance = length(light - point);
+        shadow.set(lane, {point + off * (kRayEpsilon * unit(rng)), (light - point) / distance});
+        shadow.tMax[lane] = distance - kRayEpsilon;
+      }
+      ShadowHints hints;
+      hints.light = &light;
+      fast.occluded(shadow, hit, walked, hints);
+      hints.lightIndex = 0;
+      const vmask<N> blocked = fast.occluded(shadow, hit, looked, hints);
+      for (int lane = 0; lane < N; ++lane) {
+        if (!hit[lane]) continue;
+        const bool truth = world.occluded(shadow.ray(lane), 0, shadow.tMax[lane], reference);
+        ++lanes, blockedLanes += truth, mismatches += truth != bool(blocked[lane]);
+      }
+    }
+    EXPECT_LE(mismatches, lanes / 1000) << scene.name << ": of " << lanes << " lanes";
+    EXPECT_GT(blockedLanes, lanes / 20) << scene.name;
+    EXPECT_LT(blockedLanes, lanes) << scene.name;
+    if (fewerTests) {
+      EXPECT_LT(looked.intersectionTests, walked.intersectionTests) << scene.name;
+    }
+  }
+}
+
+TYPED_TEST(PacketQueries, LightBuffersKeepEveryBlockedLane) {
+  // Scene 1's spheres are few and apart: the buffer tests more of them
+  // than the walk, and costs less than its walk (paprsek-bench).
+  checkLightBuffers<TypeParam::value>(shipped("spheres"), {0.3f, 0.5f, -4}, false);
+  checkLightBuffers<TypeParam::value>(test::manySpheres(40000), {0.1f, 3, -6}, true);
+}
+
 TYPED_TEST(PacketQueries, ShadowRaysToALightAgreeWithSingleRays) {
   for (const char* name : {"spheres", "mirrors", "csg", "mesh"})
     checkShadowsToALight<TypeParam::value>(shipped(name));

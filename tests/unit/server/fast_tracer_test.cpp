@@ -130,6 +130,20 @@ TEST(Techniques, ShadowCacheKeepsThePictureAndSavesTests) {
   EXPECT_LT(on.stats.counters.intersectionTests, off.stats.counters.intersectionTests);
 }
 
+// Scene 1's thousand spheres get a light buffer (render/fast/light_buffer.h);
+// its shadow rays look them up there instead of walking the BVH, and find
+// the same shadows but for rounding at their very ends.
+TEST(Techniques, LightBuffersKeepThePicture) {
+  Rendered on = renderScene("spheres", [](RenderSettings&) {});
+  Rendered off = renderScene("spheres", [](RenderSettings& s) { s.lightBuffers = false; });
+  EXPECT_LE(fractionOff(on.image, off.image), 0.0005);
+  size_t same = 0;
+  for (size_t i = 0; i < on.image.pixels.size(); ++i)
+    same += on.image.pixels[i] == off.image.pixels[i];
+  EXPECT_GE(double(same), 0.9995 * double(on.image.pixels.size()));
+  EXPECT_EQ(on.stats.counters.shadowRays, off.stats.counters.shadowRays);
+}
+
 // Scene 2's lights are inside its room of planes: no wall can shadow them.
 TEST(Techniques, ShadowVolumesKeepThePictureAndSkipTheWalls) {
   Rendered on = renderScene("mirrors", [](RenderSettings&) {});
