@@ -9,8 +9,8 @@
 namespace paprsek::fast {
 namespace {
 
-// Boxes nearer the light than this go everywhere: the directions of a ray
-// near the light, seen from it, spread by up to its lateral slack over
+// Spheres nearer the light than this go everywhere: the directions of a
+// ray near the light, seen from it, spread by up to its lateral slack over
 // the distance.
 constexpr float kNearLimit = 64 * LightBuffer::kSlack;
 // Face coordinates are worked out in float: a ray's and a box's rounding.
@@ -68,15 +68,17 @@ Aabb boxOf(const LightBuffer::Sphere& s, Vec3 light) {
 
 /// The cells of `face` in which the box `b` (relative to the light, not
 /// holding it) may be seen from the light, grown by `grow` in face
-/// coordinates; false when there are none.
+/// coordinates (also across the face's edges); false when there are none.
 bool faceCells(const Aabb& b, int face, float grow, int resolution, CellRect& out) {
   const int m = face / 2, a = (m + 1) % 3, c = (m + 2) % 3;
   const bool negative = face & 1;
   // The box's depths along the face's axis, and within the face's pyramid
-  // (where a point's depth is at least its distance from the axis).
+  // grown by `grow` (where a point's depth times 1 + grow is at least its
+  // distance from the axis).
   const float dmax = negative ? -b.lo[m] : b.hi[m];
   const float dmin = negative ? -b.hi[m] : b.lo[m];
-  const float d0 = std::max({dmin, gap(b.lo[a], b.hi[a]), gap(b.lo[c], b.hi[c])});
+  const float within = 1 / (1 + grow);
+  const float d0 = std::max({dmin, gap(b.lo[a], b.hi[a]) * within, gap(b.lo[c], b.hi[c]) * within});
   if (!(dmax > 0) || d0 > dmax) return false;
   if (!(d0 > 0)) {  // only a box around the light reaches depth 0; kept whole
     out = {face, 0, resolution - 1, 0, resolution - 1};
@@ -95,7 +97,7 @@ bool faceCells(const Aabb& b, int face, float grow, int resolution, CellRect& ou
   return span(a, out.x0, out.x1) && span(c, out.y0, out.y1);
 }
 
-/// How far beyond its box a primitive may be seen, in face coordinates: a
+/// How far beyond its box a sphere may be seen, in face coordinates: a
 /// ray's line passes within 2 kSlack of the light (kSlack, and as much
 /// again for the rounding of that check), so seen from the light its
 /// points lie within an angle of 4 kSlack / distance of its origin's

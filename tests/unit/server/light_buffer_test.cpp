@@ -173,6 +173,33 @@ TYPED_TEST(LightBufferQueries, FindTheCellsThatTheBufferFindsOneByOne) {
   }
 }
 
+// A sphere just on the +x side of the edge between the +x and +y faces,
+// and a ray through its centre from a point on the +y side whose line
+// passes nearly kSlack from the light: seen from the light, the ray's
+// points move across the edge. The sphere must be in the cells of both.
+TYPED_TEST(LightBufferQueries, FindASphereAcrossAFaceEdgeFromTheRaysOrigin) {
+  constexpr int N = TypeParam::value;
+  const Vec3 light{0, 0, 0}, centre{0.05f, 0.0499f, 0};
+  const auto buffer = LightBuffer::build(Spheres{{centre.x, centre.y, centre.z, 2e-5f}}, light);
+  ASSERT_TRUE(buffer);
+  ASSERT_LT(centre.y + 2e-5f, centre.x - 2e-5f);  // its box on the +x side
+  // Away from the light, turned towards +y by an angle that puts the line
+  // 0.9 kSlack from the light.
+  const float turn = 0.9f * LightBuffer::kSlack / length(centre);
+  const Vec3 out = normalize(centre);
+  const Vec3 side = normalize(Vec3{-out.y, out.x, 0});
+  const Vec3 away = normalize(out + side * turn);
+  const Vec3 origin = centre + away * 5.0f;
+  ASSERT_GT(origin.y, origin.x);  // on the +y face
+  RayPacket<N> r;
+  for (int lane = 0; lane < N; ++lane) r.set(lane, {origin, -away});
+  r.tMax = dot(light - origin, -away);
+  TraceCounters c;
+  const vmask<N> answered = runsToLight(r, light);
+  ASSERT_TRUE(answered[0]);
+  EXPECT_TRUE(blockedInLightBuffer(*buffer, r, answered, c)[0]);
+}
+
 TEST(LightBuffer, IsNotBuiltWhereManySpheresHoldTheLight) {
   // Every ray would test each of them.
   const Spheres big = scattered(2000, {-3, -3, -3}, {3, 3, 3}, 2.0f, 6);
