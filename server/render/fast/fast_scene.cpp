@@ -230,17 +230,22 @@ void FastScene::buildLightBuffers(const FastScene* previous) {
     const Vec3 light = impl_->lights[li];
     std::shared_ptr<const fast::LightBuffer> buffer;
     // The static part is shared with the previous frame: so is the buffer
-    // of a light that has not moved.
+    // of a light that has not moved. A moving light has none: it would be
+    // built again every frame.
     if (previous && li < previous->impl_->lightBuffers.size() &&
         previous->impl_->lights[li] == light)
       buffer = previous->impl_->lightBuffers[li];
-    if (!buffer) {
+    if (!buffer && !impl_->scene->lights[li].motion) {
       if (spheres.empty())
         for (const Primitive& p : part.bounded) spheres.push_back({p.a.x, p.a.y, p.a.z, p.b.x});
       buffer = fast::LightBuffer::build(spheres, light);
     }
     impl_->lightBuffers.push_back(std::move(buffer));
   }
+}
+
+bool FastScene::lightBuffered(size_t light) const {
+  return light < impl_->lightBuffers.size() && impl_->lightBuffers[light];
 }
 
 FastScene::~FastScene() = default;

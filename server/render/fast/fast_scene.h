@@ -129,6 +129,11 @@ class FastScene {
   void shadingSurfaces(const RayPacket<N>& r, vmask<N> hit, bool texturesOn,
                        SurfacePacket<N>& out) const;
 
+  /// Whether shadow rays to the world's light `light` (ShadowHints::lightIndex)
+  /// are answered from a light buffer: in a scene of many static spheres
+  /// and nothing else, for a light that does not move.
+  bool lightBuffered(size_t light) const;
+
   /// The scene object a primitive belongs to.
   uint32_t objectOf(int32_t prim) const;
 

@@ -101,8 +101,8 @@ struct FastScene::Impl {
   std::shared_ptr<const fast::Part> parts[2];  // static, moving
   std::vector<Vec3> lights;                    // where the world's lights are at this frame
   // Per light, the light buffer of the static part's spheres (none, or
-  // null for a light, where it has none): shadow rays to that light ask
-  // it instead of walking that part.
+  // null for a light, where it has none; moving lights have none): shadow
+  // rays to that light ask it instead of walking that part.
   std::vector<std::shared_ptr<const fast::LightBuffer>> lightBuffers;
   double buildMs = 0;
 

@@ -135,6 +135,19 @@ TEST(FastScene, SharesTheStaticPartBetweenFrames) {
   EXPECT_NE(f1.surface(down, h1).object, 5u);
 }
 
+TEST(FastScene, HasLightBuffersForManyStillSpheresAndStillLights) {
+  auto buffered = [](const Scene& scene) {
+    return FastScene(World(scene, 0), {}).lightBuffered(0);
+  };
+  EXPECT_TRUE(buffered(loadScene(kScenes / "spheres.json")));  // a thousand spheres
+  EXPECT_TRUE(buffered(test::manySpheres(40000)));
+  EXPECT_FALSE(buffered(loadScene(kScenes / "mirrors.json")));  // two spheres
+  EXPECT_FALSE(buffered(loadScene(kScenes / "mesh.json")));     // triangles
+  Scene moving = loadScene(kScenes / "spheres.json");
+  moving.lights.at(0).motion = Motion{};
+  EXPECT_FALSE(buffered(moving));
+}
+
 TEST(FastScene, BvhTestsFarFewerPrimitivesThanALinearScan) {
   Scene scene = loadScene(kScenes / "spheres.json");
   World world(scene, 0);
