@@ -2,6 +2,7 @@
 // Packets of shadow rays answered from a light buffer (light_buffer.h).
 
 #include <span>
+#include <type_traits>
 #if defined(__AVX2__)
 #include <immintrin.h>
 #endif
@@ -32,30 +33,28 @@ PAPRSEK_SIMD_INLINE vmask<N> runsToLight(const RayPacket<N>& r, Vec3 light) {
          r.tMin >= 0 && r.tMax * dd <= wd + s * stdx::sqrt(dd);
 }
 
-/// base[index[k]] on every lane k (every index valid).
-template <int N>
-PAPRSEK_SIMD_INLINE vfloat<N> gatherLanes(const float* base, const vint<N>& index) {
+/// base[index[k]] on every lane k (every index valid), for floats or
+/// 32-bit integers.
+template <int N, class T>
+PAPRSEK_SIMD_INLINE auto gatherLanes(const T* base, const vint<N>& index) {
+  static_assert(sizeof(T) == 4);
+  using V = std::conditional_t<std::is_same_v<T, float>, vfloat<N>, vint<N>>;
+  constexpr bool kFloat = std::is_same_v<T, float>;
 #if defined(__AVX512F__)
-  if constexpr (N == 16)
-    return vfloat<N>(_mm512_i32gather_ps(static_cast<__m512i>(index), base, 4));
+  if constexpr (N == 16) {
+    const __m512i i = static_cast<__m512i>(index);
+    if constexpr (kFloat) return V(_mm512_i32gather_ps(i, base, 4));
+    if constexpr (!kFloat) return V(_mm512_i32gather_epi32(i, base, 4));
+  }
 #endif
 #if defined(__AVX2__)
-  if constexpr (N == 8) return vfloat<N>(_mm256_i32gather_ps(base, static_cast<__m256i>(index), 4));
+  if constexpr (N == 8) {
+    const __m256i i = static_cast<__m256i>(index);
+    if constexpr (kFloat) return V(_mm256_i32gather_ps(base, i, 4));
+    if constexpr (!kFloat) return V(_mm256_i32gather_epi32(base, i, 4));
+  }
 #endif
-  return vfloat<N>([&](int k) { return base[index[k]]; });
-}
-
-template <int N>
-PAPRSEK_SIMD_INLINE vint<N> gatherLanes(const int32_t* base, const vint<N>& index) {
-#if defined(__AVX512F__)
-  if constexpr (N == 16)
-    return vint<N>(_mm512_i32gather_epi32(static_cast<__m512i>(index), base, 4));
-#endif
-#if defined(__AVX2__)
-  if constexpr (N == 8)
-    return vint<N>(_mm256_i32gather_epi32(base, static_cast<__m256i>(index), 4));
-#endif
-  return vint<N>([&](int k) { return base[index[k]]; });
+  return V([&](int k) { return base[index[k]]; });
 }
 
 /// Each lane's cell as LightBuffer::cell finds it, operation for

@@ -128,6 +128,32 @@ const Sphere& firstSphere(const Scene& scene) {
   throw std::runtime_error("no sphere");
 }
 
+/// A 4 x 4 pixel block's primary hits from `camera` (at 320x240, the
+/// block placed at random) and their shadow rays to `light` as the shader
+/// casts them: from points up to kRayEpsilon off the surface, in the
+/// direction from the surface point to the light. Returns the lanes that hit.
+template <int N>
+vmask<N> shadowsAsShaded(const FastScene& fast, const Camera& camera, Vec3 light, std::mt19937& rng,
+                         RayPacket<N>& shadow) {
+  std::uniform_real_distribution<float> unit(0, 1), signed1(-1, 1);
+  RayPacket<N> primary;
+  const float bx = unit(rng) * 300, by = unit(rng) * 220;
+  for (int lane = 0; lane < N; ++lane)
+    primary.set(lane, camera.ray(bx + float(lane % 4), by + float(lane / 4), 320, 240));
+  TraceCounters c;
+  fast.intersect(primary, vmask<N>(true), c);
+  const vmask<N> hit = toFloatMask<N>(primary.prim != kNoPrimitive);
+  for (int lane = 0; lane < N; ++lane) {
+    const Ray r = primary.ray(lane);
+    const Vec3 point = r.origin + r.dir * (hit[lane] ? float(primary.tMax[lane]) : 1.0f);
+    const Vec3 off = normalize(Vec3{signed1(rng), signed1(rng), signed1(rng)});
+    const float distance = length(light - point);
+    shadow.set(lane, {point + off * (kRayEpsilon * unit(rng)), (light - point) / distance});
+    shadow.tMax[lane] = distance - kRayEpsilon;
+  }
+  return hit;
+}
+
 /// Shadow volumes (ShadowHints::light) only skip tests that cannot block:
 /// the same lanes are blocked with and without them, for rays cast as the
 /// shader casts them (from points up to kRayEpsilon off the surface, in
@@ -145,28 +171,15 @@ void checkShadowVolumes(const char* name) {
   const CameraSpec& cs = scene.camera;
   auto camera = Camera::lookAt(cs.eye, cs.target, cs.up, cs.fovY);
   std::mt19937 rng(11);
-  std::uniform_real_distribution<float> unit(0, 1), signed1(-1, 1);
   for (const Vec3 light : lights) {
     scene.lights.at(0).position = light;
     World world(scene, 0);
     FastScene fast(world, {});
-    TraceCounters primaries, plain, hinted;
+    TraceCounters plain, hinted;
     int lanes = 0, blockedLanes = 0, mismatches = 0;
     for (int block = 0; block < 300; ++block) {
-      RayPacket<N> primary, shadow;
-      const float bx = unit(rng) * 300, by = unit(rng) * 220;
-      for (int lane = 0; lane < N; ++lane)
-        primary.set(lane, camera->ray(bx + float(lane % 4), by + float(lane / 4), 320, 240));
-      fast.intersect(primary, vmask<N>(true), primaries);
-      const vmask<N> hit = toFloatMask<N>(primary.prim != kNoPrimitive);
-      for (int lane = 0; lane < N; ++lane) {
-        const Ray r = primary.ray(lane);
-        const Vec3 point = r.origin + r.dir * (hit[lane] ? float(primary.tMax[lane]) : 1.0f);
-        const Vec3 off = normalize(Vec3{signed1(rng), signed1(rng), signed1(rng)});
-        const float distance = length(light - point);
-        shadow.set(lane, {point + off * (kRayEpsilon * unit(rng)), (light - point) / distance});
-        shadow.tMax[lane] = distance - kRayEpsilon;
-      }
+      RayPacket<N> shadow;
+      const vmask<N> hit = shadowsAsShaded(fast, *camera, light, rng, shadow);
       const vmask<N> without = fast.occluded(shadow, hit, plain);
       ShadowHints hints;
       hints.light = &light;
@@ -198,28 +211,15 @@ void checkLightBuffers(Scene scene, Vec3 among, bool fewerTests) {
   const CameraSpec& cs = scene.camera;
   auto camera = Camera::lookAt(cs.eye, cs.target, cs.up, cs.fovY);
   std::mt19937 rng(13);
-  std::uniform_real_distribution<float> unit(0, 1), signed1(-1, 1);
   for (const Vec3 light : {scene.lights.at(0).position, among}) {
     scene.lights.at(0).position = light;
     World world(scene, 0);
     FastScene fast(world, {});
-    TraceCounters primaries, walked, looked, reference;
+    TraceCounters walked, looked, reference;
     int lanes = 0, blockedLanes = 0, mismatches = 0;
     for (int block = 0; block < 300; ++block) {
-      RayPacket<N> primary, shadow;
-      const float bx = unit(rng) * 300, by = unit(rng) * 220;
-      for (int lane = 0; lane < N; ++lane)
-        primary.set(lane, camera->ray(bx + float(lane % 4), by + float(lane / 4), 320, 240));
-      fast.intersect(primary, vmask<N>(true), primaries);
-      const vmask<N> hit = toFloatMask<N>(primary.prim != kNoPrimitive);
-      for (int lane = 0; lane < N; ++lane) {
-        const Ray r = primary.ray(lane);
-        const Vec3 point = r.origin + r.dir * (hit[lane] ? float(primary.tMax[lane]) : 1.0f);
-        const Vec3 off = normalize(Vec3{signed1(rng), signed1(rng), signed1(rng)});
-        const float distance = length(light - point);
-        shadow.set(lane, {point + off * (kRayEpsilon * unit(rng)), (light - point) / distance});
-        shadow.tMax[lane] = distance - kRayEpsilon;
-      }
+      RayPacket<N> shadow;
+      const vmask<N> hit = shadowsAsShaded(fast, *camera, light, rng, shadow);
       ShadowHints hints;
       hints.light = &light;
       fast.occluded(shadow, hit, walked, hints);
