@@ -19,8 +19,11 @@ namespace paprsek::fast {
 inline constexpr size_t kManyPrimitives = size_t(1) << 15;
 
 /// Static parts of at least this many spheres, and nothing else, get a
-/// light buffer per light.
-inline constexpr size_t kLightBufferMinSpheres = 64;
+/// light buffer per light. Fewer are walked as fast or faster (spheres on
+/// a lattice, paprsek-bench --section objects with and without light
+/// buffers: 64 and 200 spheres 15 % slower with, 400 and 700 the same,
+/// 1,500 6 % faster, 3,000 17 %).
+inline constexpr size_t kLightBufferMinSpheres = 700;
 
 /// Parts of at most this many packed primitives are tested whole.
 inline constexpr uint32_t kTestWholeLimit = 8;
