@@ -183,7 +183,8 @@ std::unique_ptr<const LightBuffer> LightBuffer::build(std::span<const Sphere> sp
     return size_t(faces.firstCell[f] + (y - faces.y0[f]) * faces.width[f] + (x - faces.x0[f]));
   };
   std::vector<int32_t>& start = buffer->cellStart_;
-  start.assign(size_t(cells) + 1, 0);
+  // One cell at least, so that a look-up outside every window has one to read.
+  start.assign(size_t(std::max(cells, 1)) + 1, 0);
   for (const SphereCells& r : rects)
     for (int y = r.y0; y <= r.y1; ++y)
       for (int x = r.x0; x <= r.x1; ++x) ++start[cellOf(r.face, x, y) + 1];

@@ -200,6 +200,24 @@ TYPED_TEST(LightBufferQueries, FindASphereAcrossAFaceEdgeFromTheRaysOrigin) {
   EXPECT_TRUE(blockedInLightBuffer(*buffer, r, answered, c)[0]);
 }
 
+// Its only sphere holds the light: no cell has entries, and every ray
+// meets the sphere.
+TYPED_TEST(LightBufferQueries, AnswerWithEveryCellEmpty) {
+  constexpr int N = TypeParam::value;
+  const auto buffer = LightBuffer::build(Spheres{{0, 0, 0, 1}}, {0.1f, 0, 0});
+  ASSERT_TRUE(buffer);
+  EXPECT_TRUE(buffer->entries().empty());
+  RayPacket<N> r;
+  for (int lane = 0; lane < N; ++lane) {
+    const Vec3 from{float(lane), 3, -2};
+    const float distance = length(buffer->light() - from);
+    r.set(lane, {from, (buffer->light() - from) / distance}), r.tMax[lane] = distance;
+  }
+  TraceCounters c;
+  const vmask<N> blocked = blockedInLightBuffer(*buffer, r, vmask<N>(true), c);
+  EXPECT_TRUE(stdx::all_of(blocked));
+}
+
 TEST(LightBuffer, IsNotBuiltWhereManySpheresHoldTheLight) {
   // Every ray would test each of them.
   const Spheres big = scattered(2000, {-3, -3, -3}, {3, 3, 3}, 2.0f, 6);
