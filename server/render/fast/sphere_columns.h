@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "render/simd/lanes.h"
+
 namespace paprsek::fast {
 
 /// Padded with kWidth entries more so that a leaf's last chunk loads
@@ -25,9 +27,12 @@ namespace paprsek::fast {
 /// eye-relative terms worked out once for all the lanes reaching the leaf:
 /// 12.85 against 12.70 ms.
 struct SphereColumns {
-  // Spheres a chunk: one AVX-512 register (two AVX ones). Chosen with the
-  // leaves of up to 48 (fast_scene.cpp, bvhOptions), on AVX-512.
-  static constexpr int kWidth = 16;
+  // Spheres a chunk: one register, sixteen with AVX-512 (chosen with the
+  // leaves of up to 48, fast_scene.cpp's bvhOptions, on AVX-512), eight
+  // otherwise. Sixteen as two AVX registers gave wrong nearest hits (a
+  // million spheres: 15 % of primary packets' lanes off the single rays);
+  // .ci/run tests an AVX2 build for that reason.
+  static constexpr int kWidth = kNativeLanes >= 16 ? 16 : 8;
   std::vector<float> x, y, z, r2;
 
   bool empty() const { return x.empty(); }
