@@ -142,6 +142,8 @@ TEST(Techniques, LightBuffersKeepThePicture) {
     same += on.image.pixels[i] == off.image.pixels[i];
   EXPECT_GE(double(same), 0.9995 * double(on.image.pixels.size()));
   EXPECT_EQ(on.stats.counters.shadowRays, off.stats.counters.shadowRays);
+  // The buffer answered: its lists test other spheres than the walk's leaves.
+  EXPECT_NE(on.stats.counters.intersectionTests, off.stats.counters.intersectionTests);
 }
 
 // Scene 2's lights are inside its room of planes: no wall can shadow them.
